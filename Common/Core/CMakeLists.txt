@@ -1,5 +1,6 @@
 set(classes
-  vtkMocapTake)
+  vtkMocapTake
+  vtkMocapTakeFilter)
 
 set(nowrap_classes
   MocapAtomicFile

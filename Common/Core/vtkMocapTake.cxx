@@ -7,6 +7,10 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
+#include "vtkInformationIdTypeKey.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -22,6 +26,57 @@
 #include <new>
 
 vtkStandardNewMacro(vtkMocapTake);
+
+vtkInformationKeyMacro(vtkMocapTake, NUMBER_OF_FRAMES, IdType);
+vtkInformationKeyMacro(vtkMocapTake, NUMBER_OF_JOINTS, Integer);
+vtkInformationKeyMacro(vtkMocapTake, FRAME_RATE, Double);
+vtkInformationKeyMacro(vtkMocapTake, START_TIME, Double);
+
+void vtkMocapTake::SetTakeInformation(
+  vtkInformation* info, vtkIdType frames, int joints, double frameRate, double startTime)
+{
+  info->Set(vtkMocapTake::NUMBER_OF_FRAMES(), frames);
+  info->Set(vtkMocapTake::NUMBER_OF_JOINTS(), joints);
+  info->Set(vtkMocapTake::FRAME_RATE(), frameRate);
+  info->Set(vtkMocapTake::START_TIME(), startTime);
+}
+
+bool vtkMocapTake::GetTakeInformation(
+  vtkInformation* info, vtkIdType& frames, int& joints, double& frameRate, double& startTime)
+{
+  if (!info || !info->Has(vtkMocapTake::NUMBER_OF_FRAMES()) ||
+    !info->Has(vtkMocapTake::NUMBER_OF_JOINTS()) || !info->Has(vtkMocapTake::FRAME_RATE()) ||
+    !info->Has(vtkMocapTake::START_TIME()))
+  {
+    return false;
+  }
+  frames = info->Get(vtkMocapTake::NUMBER_OF_FRAMES());
+  joints = info->Get(vtkMocapTake::NUMBER_OF_JOINTS());
+  frameRate = info->Get(vtkMocapTake::FRAME_RATE());
+  startTime = info->Get(vtkMocapTake::START_TIME());
+  return true;
+}
+
+void vtkMocapTake::CopyTakeInformation(vtkInformation* from, vtkInformation* to)
+{
+  vtkMocapTake::RemoveTakeInformation(to);
+  if (!from)
+  {
+    return;
+  }
+  to->CopyEntry(from, vtkMocapTake::NUMBER_OF_FRAMES());
+  to->CopyEntry(from, vtkMocapTake::NUMBER_OF_JOINTS());
+  to->CopyEntry(from, vtkMocapTake::FRAME_RATE());
+  to->CopyEntry(from, vtkMocapTake::START_TIME());
+}
+
+void vtkMocapTake::RemoveTakeInformation(vtkInformation* info)
+{
+  info->Remove(vtkMocapTake::NUMBER_OF_FRAMES());
+  info->Remove(vtkMocapTake::NUMBER_OF_JOINTS());
+  info->Remove(vtkMocapTake::FRAME_RATE());
+  info->Remove(vtkMocapTake::START_TIME());
+}
 
 void vtkMocapTake::PrintSelf(ostream& os, vtkIndent indent)
 {

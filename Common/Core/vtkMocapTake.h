@@ -21,6 +21,10 @@
 
 class vtkPolyData;
 class vtkFieldData;
+class vtkInformation;
+class vtkInformationDoubleKey;
+class vtkInformationIdTypeKey;
+class vtkInformationIntegerKey;
 
 class MOCAPVTKCOMMONCORE_EXPORT vtkMocapTake : public vtkObject
 {
@@ -106,6 +110,40 @@ public:
    * The first value of numeric array `name` in field data, or `fallback` when there is none.
    */
   static double GetFieldDouble(vtkFieldData* fd, const char* name, double fallback);
+
+  ///@{
+  /**
+   * Pipeline information keys a take source publishes in RequestInformation, so that a
+   * downstream filter (the motion index's extent, the skeleton's TIME_STEPS, an edit's new
+   * length) learns the take's shape without the samples being read. Readers set them from the
+   * file's header; vtkMocapTakeFilter passes them on; a filter that changes the frames (an edit,
+   * a resample) publishes its own.
+   */
+  static vtkInformationIdTypeKey* NUMBER_OF_FRAMES();
+  static vtkInformationIntegerKey* NUMBER_OF_JOINTS();
+  static vtkInformationDoubleKey* FRAME_RATE();
+  static vtkInformationDoubleKey* START_TIME();
+  ///@}
+
+  /**
+   * Set all four keys in `info` (a source's output information).
+   */
+  static void SetTakeInformation(
+    vtkInformation* info, vtkIdType frames, int joints, double frameRate, double startTime);
+  /**
+   * Read the four keys from `info`. Returns false (and leaves the arguments unchanged) unless
+   * all four are present.
+   */
+  static bool GetTakeInformation(
+    vtkInformation* info, vtkIdType& frames, int& joints, double& frameRate, double& startTime);
+  /**
+   * Copy those of the four keys that `from` has into `to`, and remove from `to` those it lacks.
+   */
+  static void CopyTakeInformation(vtkInformation* from, vtkInformation* to);
+  /**
+   * Remove the four keys from `info`.
+   */
+  static void RemoveTakeInformation(vtkInformation* info);
 
 protected:
   vtkMocapTake() = default;

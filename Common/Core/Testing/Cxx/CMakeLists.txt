@@ -2,3 +2,8 @@ mocap_add_gtest(TestMocapTakeView
   SOURCES TestMocapTakeView.cxx
   LINK MocapVTK::CommonCore VTK::FiltersCore
   LABELS unit)
+
+mocap_add_gtest(TestMocapTakeFilter
+  SOURCES TestMocapTakeFilter.cxx
+  LINK MocapVTK::CommonCore
+  LABELS unit)
