@@ -27,7 +27,8 @@ set(MOCAP_DATA_DIR "" CACHE PATH
   "Folder of the shared corpus of real capture files (tests that need it are skipped when empty)")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore IOCore IOImage ImagingCore)
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore IOCore IOImage ImagingCore
+  ParallelCore ParallelMPI)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 if (MOCAP_WRAP_PYTHON)
@@ -47,6 +48,7 @@ vtk_module_find_modules(mocap_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Common"
   "${CMAKE_CURRENT_SOURCE_DIR}/IO"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Parallel"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 
 # Module Testing/ folders hold both the GoogleTest programs (Cxx/) and the fuzzers (Fuzz/).

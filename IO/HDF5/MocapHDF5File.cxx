@@ -316,6 +316,8 @@ Handle DatasetCreationList(std::uint64_t rows, std::uint64_t columns, std::size_
                            const StorageOptions& o, bool shuffle)
 {
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  // No modification times in object headers: the same take makes the same bytes.
+  H5Pset_obj_track_times(dcpl.Get(), false);
   if (!dcpl.Valid() || rows == 0 || columns == 0)
   {
     return dcpl; // an empty dataset stays contiguous: HDF5 chunks must not be empty
@@ -1089,6 +1091,7 @@ Handle CreateGroup(Id parent, const std::string& name, std::string& error)
   ErrorScope quiet;
   Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
   H5Pset_link_creation_order(gcpl.Get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  H5Pset_obj_track_times(gcpl.Get(), false);
   Handle group(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl.Get(), H5P_DEFAULT));
   if (!group.Valid())
   {
@@ -1096,6 +1099,54 @@ Handle CreateGroup(Id parent, const std::string& name, std::string& error)
   }
   return group;
 }
+
+namespace
+{
+// Visits every link of the file (H5Lvisit follows hard links only) and stops at the first
+// that is not a hard link.
+struct LinkCheck
+{
+  std::string Problem;
+  static herr_t Visit(hid_t group, const char* name, const H5L_info_t* info, void* data)
+  {
+    auto* self = static_cast<LinkCheck*>(data);
+    if (info->type == H5L_TYPE_HARD)
+    {
+      return 0;
+    }
+    std::string target;
+    if (info->type == H5L_TYPE_SOFT || info->type == H5L_TYPE_EXTERNAL)
+    {
+      std::vector<char> value(std::min<std::size_t>(info->u.val_size, 4096) + 1, '\0');
+      if (H5Lget_val(group, name, value.data(), value.size(), H5P_DEFAULT) >= 0)
+      {
+        if (info->type == H5L_TYPE_SOFT)
+        {
+          target = std::string(" to ") + Quote(value.data());
+        }
+        else
+        {
+          const char* file = nullptr;
+          const char* object = nullptr;
+          unsigned flags = 0;
+          if (H5Lunpack_elink_val(value.data(), value.size(), &flags, &file, &object) >= 0 &&
+              file && object)
+          {
+            target = std::string(" to ") + Quote(std::string(file) + ":" + object);
+          }
+        }
+      }
+      H5Eclear2(H5E_DEFAULT);
+    }
+    const char* kind = info->type == H5L_TYPE_SOFT
+      ? "a soft link"
+      : (info->type == H5L_TYPE_EXTERNAL ? "an external link" : "a user-defined link");
+    self->Problem = std::string("refuses ") + Quote(std::string("/") + name) + ": it is " + kind +
+      target + ", and a take file holds its own data in hard-linked objects only";
+    return 1; // stop
+  }
+};
+} // namespace
 
 Handle OpenTakeFile(const std::string& path, std::string& version, std::string& error)
 {
@@ -1166,6 +1217,16 @@ Handle OpenTakeFile(const std::string& path, std::string& version, std::string& 
   {
     error = "has format version " + version + ", newer than this reader, which reads " +
       std::to_string(FormatMajor) + ".x: update MocapVTK to read it";
+    return Handle();
+  }
+  // Only hard links: the writer makes no other kind, and following a soft or external link
+  // could read another file's data into the take, or block on a named pipe (issue 8).
+  LinkCheck links;
+  if (H5Lvisit(root.Get(), H5_INDEX_NAME, H5_ITER_NATIVE, &LinkCheck::Visit, &links) < 0 ||
+      !links.Problem.empty())
+  {
+    H5Eclear2(H5E_DEFAULT);
+    error = links.Problem.empty() ? WithCause("cannot list the file's links") : links.Problem;
     return Handle();
   }
   H5O_info_t takesInfo;

@@ -1,0 +1,234 @@
+#include "MocapDatabase.h"
+#include "MocapTestSupport.h"
+#include "vtkMocapBVHReader.h"
+#include "vtkMocapDatabase.h"
+#include "vtkMocapTake.h"
+
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using mocap::db::Database;
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> ReadBVH(const std::string& path)
+{
+  vtkNew<vtkMocapBVHReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto take = vtkSmartPointer<vtkPolyData>::New();
+  take->ShallowCopy(reader->GetOutput());
+  return take;
+}
+
+std::string FreshFolder(const std::string& name)
+{
+  const std::string path = mocap::testing::TemporaryFile(name);
+  fs::remove_all(path);
+  return path;
+}
+
+// 01_01 in a new database as "01_01" (and, when `copy`, again as "copy").
+void Build(const std::string& folder, bool copy)
+{
+  const std::string bvh = mocap::testing::ProjectDataFile("01_01.bvh");
+  auto take = ReadBVH(bvh);
+  std::string error, added, skipped;
+  ASSERT_TRUE(Database::Create(folder, error)) << error;
+  Database db;
+  ASSERT_TRUE(db.Open(folder, error)) << error;
+  ASSERT_TRUE(db.Lock(error)) << error;
+  ASSERT_TRUE(db.Add(take, nullptr, bvh, "BVH", "", "", added, skipped, error)) << error;
+  EXPECT_EQ(added, "01_01");
+  if (copy)
+  {
+    ASSERT_TRUE(db.Add(take, nullptr, bvh, "BVH", "copy", "", added, skipped, error)) << error;
+    EXPECT_EQ(added, "copy");
+  }
+  ASSERT_TRUE(db.Commit(error)) << error;
+}
+} // namespace
+
+TEST(MocapDatabase, AddStoresSourceChecksumAndFeatures)
+{
+  const std::string folder = FreshFolder("db-features");
+  Build(folder, false);
+  Database db;
+  std::string error;
+  ASSERT_TRUE(db.Open(folder, error)) << error;
+  ASSERT_EQ(db.Takes().size(), 1u);
+  const auto& r = db.Takes()[0];
+  std::string sha;
+  ASSERT_TRUE(mocap::db::FileSHA256(mocap::testing::ProjectDataFile("01_01.bvh"), sha, error));
+  EXPECT_EQ(r.SourceSHA256, sha);
+  EXPECT_EQ(r.SourceSize, 2070355u); // MANIFEST.md
+  EXPECT_EQ(r.Format, "BVH");
+  EXPECT_EQ(r.Features.Frames, 2752); // MANIFEST.md: 2752 frames, Frame Time .0083333
+  EXPECT_NEAR(r.Features.FrameRate, 120.0, 0.01);
+  EXPECT_NEAR(r.Features.Duration, 2752 / 120.0, 0.01);
+  EXPECT_FALSE(r.Features.MarkerSet.empty());
+  ASSERT_EQ(r.Features.Rows.size(), 9u);
+  EXPECT_EQ(r.Features.Rows[5].Name, "RightKnee");
+  EXPECT_EQ(r.Features.Rows[5].Samples, 2752u);
+  EXPECT_LE(r.Features.Rows[5].Min, r.Features.Rows[5].P05);
+  EXPECT_LE(r.Features.Rows[5].P95, r.Features.Rows[5].Max);
+  EXPECT_FALSE(r.Features.KeyFrames.empty());
+  EXPECT_EQ(r.SeriesRows, 9u);
+  // (2752 - 1) / 120 s at 30 Hz: 688 samples.
+  EXPECT_EQ(r.SeriesLength, 688u);
+  EXPECT_EQ(r.Features.Gaps.Missing, 0u);
+
+  // The same source again is recognised by its checksum and not added twice.
+  ASSERT_TRUE(db.Lock(error)) << error;
+  std::string added, skipped;
+  auto take = ReadBVH(mocap::testing::ProjectDataFile("01_01.bvh"));
+  ASSERT_TRUE(db.Add(take, nullptr, mocap::testing::ProjectDataFile("01_01.bvh"), "BVH", "", "",
+    added, skipped, error));
+  EXPECT_EQ(skipped, "01_01");
+}
+
+TEST(MocapDatabase, QueriesSeeTheFeatures)
+{
+  const std::string folder = FreshFolder("db-query");
+  Build(folder, false);
+  Database db;
+  std::string error;
+  ASSERT_TRUE(db.Open(folder, error));
+  const double kneeMax = db.Takes()[0].Features.Rows[5].Max;
+  std::vector<const mocap::db::TakeRecord*> found;
+  ASSERT_TRUE(db.Select("duration > 20 and frame_rate >= 100 and format = BVH", found, error));
+  EXPECT_EQ(found.size(), 1u);
+  ASSERT_TRUE(db.Select("duration > 25", found, error));
+  EXPECT_EQ(found.size(), 0u);
+  ASSERT_TRUE(db.Select("RightKnee.max > " + std::to_string(kneeMax - 0.01), found, error));
+  EXPECT_EQ(found.size(), 1u);
+  ASSERT_TRUE(db.Select("RightKnee.max > " + std::to_string(kneeMax + 0.01), found, error));
+  EXPECT_EQ(found.size(), 0u);
+  EXPECT_FALSE(db.Select("knee > 3", found, error));
+  EXPECT_NE(error.find("unknown field 'knee'"), std::string::npos);
+}
+
+TEST(MocapDatabase, RemoveTagExtractAndAClipRanksItsSourceFirst)
+{
+  const std::string folder = FreshFolder("db-ops");
+  Build(folder, true);
+  Database db;
+  std::string error;
+  ASSERT_TRUE(db.Open(folder, error));
+  ASSERT_EQ(db.Takes().size(), 2u);
+  const std::string copyFile = db.TakeFile(*db.Find("copy"));
+  const auto copyTime = fs::last_write_time(copyFile);
+  const std::string firstFile = db.TakeFile(*db.Find("01_01"));
+  ASSERT_TRUE(db.Lock(error));
+  ASSERT_TRUE(db.Tag("copy", { "gait", "jump" }, false, error)) << error;
+  ASSERT_TRUE(db.Remove("01_01", error)) << error;
+  EXPECT_FALSE(db.Remove("nobody", error));
+  ASSERT_TRUE(db.Commit(error)) << error;
+  db.Unlock();
+  EXPECT_FALSE(fs::exists(firstFile));
+  EXPECT_EQ(fs::last_write_time(copyFile), copyTime); // the other take is not rewritten
+
+  Database reopened;
+  ASSERT_TRUE(reopened.Open(folder, error));
+  ASSERT_EQ(reopened.Takes().size(), 1u);
+  EXPECT_EQ(reopened.Takes()[0].Tags, (std::vector<std::string>{ "gait", "jump" }));
+
+  // Extract gives the take back as it was read.
+  auto original = ReadBVH(mocap::testing::ProjectDataFile("01_01.bvh"));
+  vtkNew<vtkPolyData> take;
+  ASSERT_TRUE(reopened.Extract("copy", take, nullptr, error)) << error;
+  ASSERT_EQ(take->GetNumberOfPoints(), original->GetNumberOfPoints());
+  double a[3], b[3];
+  take->GetPoint(12345, a);
+  original->GetPoint(12345, b);
+  EXPECT_EQ(a[0], b[0]);
+  EXPECT_EQ(a[2], b[2]);
+
+  // Similarity, from Python's class: frames 1200-1500 of the source find it at 1200.
+  vtkNew<vtkMocapDatabase> pyDb;
+  pyDb->SetPath(folder.c_str());
+  vtkNew<vtkTable> result;
+  ASSERT_TRUE(pyDb->Similar(original, 1200, 1500, result)) << pyDb->GetLastError();
+  ASSERT_EQ(result->GetNumberOfRows(), 1);
+  EXPECT_EQ(result->GetValueByName(0, "Name").ToString(), "copy");
+  EXPECT_NEAR(result->GetValueByName(0, "FirstFrame").ToDouble(), 1200, 4);
+  EXPECT_NEAR(result->GetValueByName(0, "LastFrame").ToDouble(), 1500, 4);
+  EXPECT_LT(result->GetValueByName(0, "Distance").ToDouble(), 1.0);
+  vtkNew<vtkTable> listed;
+  ASSERT_TRUE(pyDb->Query("tag = jump", listed));
+  EXPECT_EQ(listed->GetNumberOfRows(), 1);
+}
+
+TEST(MocapDatabase, CheckNamesADamagedTake)
+{
+  const std::string folder = FreshFolder("db-damage");
+  Build(folder, true);
+  Database db;
+  std::string error;
+  ASSERT_TRUE(db.Open(folder, error));
+  std::vector<std::string> damaged, notes;
+  ASSERT_TRUE(db.Check(true, damaged, notes, error));
+  EXPECT_TRUE(damaged.empty());
+  {
+    std::fstream f(db.TakeFile(*db.Find("copy")), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(5000);
+    f.put('\x5a');
+  }
+  ASSERT_TRUE(db.Check(false, damaged, notes, error));
+  ASSERT_EQ(damaged.size(), 1u);
+  EXPECT_EQ(damaged[0].rfind("copy: take file", 0), 0u) << damaged[0];
+}
+
+TEST(MocapDatabase, AWriterThatDiesBeforeCommitLeavesTheDatabaseAsItWas)
+{
+  const std::string folder = FreshFolder("db-crash");
+  Build(folder, false);
+  std::string error, added, skipped;
+  {
+    Database db;
+    ASSERT_TRUE(db.Open(folder, error));
+    ASSERT_TRUE(db.Lock(error));
+    auto take = ReadBVH(mocap::testing::ProjectDataFile("01_01.bvh"));
+    ASSERT_TRUE(db.Add(take, nullptr, mocap::testing::ProjectDataFile("01_01.bvh"), "BVH",
+      "second", "", added, skipped, error)) << error;
+    // no Commit: as if killed here
+  }
+  Database reader;
+  ASSERT_TRUE(reader.Open(folder, error));
+  EXPECT_EQ(reader.Takes().size(), 1u);
+  std::vector<std::string> damaged, notes;
+  ASSERT_TRUE(reader.Check(false, damaged, notes, error));
+  EXPECT_TRUE(damaged.empty());
+  EXPECT_EQ(notes.size(), 2u); // the unnamed take and series files
+  // The next writer clears them away.
+  ASSERT_TRUE(reader.Lock(error));
+  reader.Unlock();
+  notes.clear();
+  ASSERT_TRUE(reader.Check(false, damaged, notes, error));
+  EXPECT_TRUE(notes.empty());
+}
+
+TEST(MocapDatabase, NotADatabase)
+{
+  const std::string folder = FreshFolder("db-none");
+  fs::create_directories(folder);
+  Database db;
+  std::string error;
+  EXPECT_FALSE(db.Open(folder, error));
+  EXPECT_NE(error.find("not a take database"), std::string::npos) << error;
+  std::ofstream(fs::path(folder) / "mocapdb.json") << "{ \"format\": 3";
+  EXPECT_FALSE(db.Open(folder, error));
+  EXPECT_NE(error.find("damaged"), std::string::npos) << error;
+  EXPECT_FALSE(Database::Create(folder, error));
+}

@@ -1,0 +1,4 @@
+mocap_add_gtest(TestMocapBatch
+  SOURCES TestMocapBatch.cxx
+  LINK MocapVTK::ParallelBatch VTK::ParallelCore
+  LABELS unit)
