@@ -237,6 +237,7 @@ int main(int argc, char** argv)
   add->add_option("FILE", files, "take files or folders")->required();
   add->add_option("--tag", tags, "tag every added take");
   add->add_option("--file-units", readOptions.FileUnits, "the length unit of BVH files");
+  add->add_flag("--stats", stats, "print where the time went (reading sources, database)");
 
   auto* list = cli.add_subcommand("list", "list the takes");
   list->add_option("DB", dbPath, "the database folder")->required();
@@ -248,6 +249,7 @@ int main(int argc, char** argv)
          "e.g. \"duration > 10 and frame_rate >= 100 and RightKnee.max > 60 and tag = gait\"")
     ->required();
   query->add_flag("--json", json, "a JSON array, one object per take");
+  query->add_flag("--stats", stats, "print the time to read the catalog and to select");
 
   auto* extract = cli.add_subcommand("extract", "write a take to a file of any writable format");
   extract->add_option("DB", dbPath, "the database folder")->required();
@@ -318,6 +320,12 @@ int main(int argc, char** argv)
         throw InputError(error);
       }
       std::size_t added = 0, failed = 0, skipped = 0;
+      using Clock = std::chrono::steady_clock;
+      double readSeconds = 0, databaseSeconds = 0;
+      const auto addStart = Clock::now();
+      auto since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+      };
       for (const std::string& argument : files)
       {
         std::error_code ec;
@@ -330,7 +338,10 @@ int main(int argc, char** argv)
         for (const std::string& path : TakeFiles(argument))
         {
           std::string sha;
-          if (!mocap::db::FileSHA256(path, sha, error))
+          auto t0 = Clock::now();
+          const bool hashed = mocap::db::FileSHA256(path, sha, error);
+          databaseSeconds += since(t0);
+          if (!hashed)
           {
             std::cerr << "mocap-db: " << error << " (skipped)\n";
             ++failed;
@@ -342,7 +353,10 @@ int main(int argc, char** argv)
             options.TakeName = takeName;
             mocap::app::LoadedTake loaded;
             mocap::app::ClearVTKError();
-            if (!mocap::app::ReadTake(path, options, loaded, error))
+            t0 = Clock::now();
+            const bool read = mocap::app::ReadTake(path, options, loaded, error);
+            readSeconds += since(t0);
+            if (!read)
             {
               std::cerr << "mocap-db: " << error << " (skipped)\n";
               ++failed;
@@ -351,8 +365,11 @@ int main(int argc, char** argv)
             const std::string requested =
               takeName.empty() ? "" : fs::path(path).stem().string() + "-" + takeName;
             std::string addedName, existing;
-            if (!db.Add(loaded.Take, loaded.Analog, path, loaded.Format, requested, sha,
-                  addedName, existing, error))
+            t0 = Clock::now();
+            const bool stored = db.Add(loaded.Take, loaded.Analog, path, loaded.Format,
+              requested, sha, addedName, existing, error);
+            databaseSeconds += since(t0);
+            if (!stored)
             {
               std::cerr << "mocap-db: " << path << ": " << error << " (skipped)\n";
               ++failed;
@@ -374,11 +391,19 @@ int main(int argc, char** argv)
           }
         }
       }
+      auto t0 = Clock::now();
       if (!db.Commit(error))
       {
         throw InputError(error + " (nothing was added)");
       }
       db.Unlock();
+      const double commitSeconds = since(t0);
+      if (stats)
+      {
+        std::cerr << "add: " << since(addStart) << " s: reading the sources " << readSeconds
+                  << " s, database (checksums, features, take files) " << databaseSeconds
+                  << " s, catalog commit " << commitSeconds << " s\n";
+      }
       std::cout << added << " added, " << skipped << " already there, " << failed
                 << " failed\n";
       if (failed > 0)
@@ -388,12 +413,22 @@ int main(int argc, char** argv)
     }
     else if (list->parsed() || query->parsed())
     {
+      const auto t0 = std::chrono::steady_clock::now();
       mocap::db::Database db;
       OpenOrThrow(db, dbPath);
+      const auto t1 = std::chrono::steady_clock::now();
       std::vector<const mocap::db::TakeRecord*> found;
       if (!db.Select(list->parsed() ? "" : expression, found, error))
       {
         throw UsageError(error);
+      }
+      const auto t2 = std::chrono::steady_clock::now();
+      if (stats)
+      {
+        std::cerr << "query: " << db.Takes().size() << " takes; catalog read "
+                  << std::chrono::duration<double>(t1 - t0).count() << " s, select "
+                  << std::chrono::duration<double>(t2 - t1).count() << " s, " << found.size()
+                  << " matched\n";
       }
       if (json)
       {

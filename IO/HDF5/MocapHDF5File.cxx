@@ -29,6 +29,17 @@ namespace hdf5
 {
 namespace
 {
+// HDF5's atexit handler closes every file still open. A file whose H5Fclose failed (the disk
+// filled, or the file-size limit was reached, while HDF5 flushed it) stays half-closed in
+// HDF5's table, and closing it again at exit crashed the process (exit 139, issue 8) after
+// the error had been reported. Every file here is closed by its Handle, and an uncommitted
+// AtomicFile removes its temporary file, so there is nothing left for that handler to do: it
+// is turned off before HDF5 initialises (when this library is loaded).
+const bool NoHDF5AtExit = [] {
+  H5dont_atexit();
+  return true;
+}();
+
 // Deflate cannot expand data by more than about 1032:1; anything claiming more is a lie.
 constexpr std::uint64_t MaximumExpansion = 1100;
 // Room for the few bytes a tiny dataset may legitimately declare beyond its storage.
@@ -1084,6 +1095,13 @@ bool ListLinks(Id group, std::vector<std::string>& names, std::string& error)
     return false;
   }
   return true;
+}
+
+Handle FileCreationList()
+{
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_obj_track_times(fcpl.Get(), false);
+  return fcpl;
 }
 
 Handle CreateGroup(Id parent, const std::string& name, std::string& error)

@@ -210,6 +210,13 @@ MOCAPVTKIOHDF5_EXPORT bool ReadStringDataset(
 /// Names of the links in `group`, in creation order where the group tracks it, else by name.
 MOCAPVTKIOHDF5_EXPORT bool ListLinks(Id group, std::vector<std::string>& names, std::string& error);
 
+/**
+ * The file creation properties of a take file: the root group records no modification time,
+ * as no group or dataset does, so the same take always makes the same bytes (batch runs are
+ * compared byte for byte).
+ */
+MOCAPVTKIOHDF5_EXPORT Handle FileCreationList();
+
 /// A group created with link creation order tracked and indexed (so ListLinks keeps order).
 MOCAPVTKIOHDF5_EXPORT Handle CreateGroup(Id parent, const std::string& name, std::string& error);
 

@@ -355,8 +355,9 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
   // The 1.8 file format: every piece of metadata carries a checksum, so a damaged file is
   // reported as such by HDF5 instead of being parsed (files stay readable by HDF5 >= 1.8).
   H5Pset_libver_bounds(fapl.Get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+  h5::Handle fcpl = h5::FileCreationList();
   h5::Handle file(
-    H5Fcreate(atomic.TemporaryPath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.Get()));
+    H5Fcreate(atomic.TemporaryPath().c_str(), H5F_ACC_TRUNC, fcpl.Get(), fapl.Get()));
   if (!file.Valid())
   {
     error = "cannot create the temporary file '" + atomic.TemporaryPath() + "': " +

@@ -11,3 +11,7 @@ mocap_add_gtest(TestMocapHDF5Corpus
   LINK MocapVTK::IOHDF5 MocapVTK::IOBVH MocapVTK::IOC3D MocapVTK::CommonCore
     VTK::CommonDataModel hdf5::hdf5
   LABELS data)
+mocap_add_gtest(TestMocapHDF5File
+  SOURCES TestMocapHDF5File.cxx MocapHDF5TestTakes.cxx
+  LINK MocapVTK::IOHDF5 MocapVTK::CommonCore VTK::CommonDataModel hdf5::hdf5
+  LABELS unit)

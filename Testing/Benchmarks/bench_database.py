@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""The take-database benchmark (Testing/Benchmarks/Database.md has the latest figures).
+
+Makes N takes by cutting and varying real takes (Data/01_01.bvh, and the corpus's
+test_mocapbank.bvh when MOCAP_DATA_DIR is set): a random start and length, every 1st, 2nd or
+4th frame (120, 60 or 30 Hz) and a shifted root position. Then times, with the programs in
+BIN: `mocap-db add` of all of them (split into reading the sources and the database's own
+work), a feature query (median of several runs), a similarity search against the brute-force
+DTW (medians; the rankings must be equal), and `mocap-db batch ... index` on 1, 2 and 4 ranks.
+
+    python3 Testing/Benchmarks/bench_database.py build/bin /tmp/dbbench [N]
+"""
+import json
+import os
+import random
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+BIN, WORK = sys.argv[1], sys.argv[2]
+N = int(sys.argv[3]) if len(sys.argv) > 3 else 1000
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(os.path.dirname(HERE))
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def load(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    motion = lines.index("MOTION")
+    frame_time = float(lines[motion + 2].split(":")[1])
+    return lines[:motion + 1], frame_time, [l for l in lines[motion + 3:] if l.strip()]
+
+
+def make_takes(folder):
+    sources = [os.path.join(SOURCE, "Data", "01_01.bvh")]
+    corpus = os.environ.get("MOCAP_DATA_DIR", "")
+    extra = os.path.join(corpus, "bvh-python", "test_mocapbank.bvh")
+    if corpus and os.path.exists(extra):
+        sources.append(extra)
+    loaded = [load(s) for s in sources]
+    rnd = random.Random(13)
+    os.makedirs(folder, exist_ok=True)
+    sizes = 0
+    for i in range(N):
+        header, frame_time, frames = loaded[i % len(loaded)]
+        step = rnd.choice([1, 2, 4]) if frame_time < 0.02 else 1
+        count = rnd.randint(120, 600)
+        span = min(len(frames), count * step)
+        first = rnd.randint(0, len(frames) - span)
+        shift = rnd.uniform(-50, 50)
+        out = []
+        for line in frames[first:first + span:step]:
+            values = line.split()
+            values[0] = "%.4f" % (float(values[0]) + shift)
+            out.append(" ".join(values))
+        path = os.path.join(folder, "take%04d.bvh" % i)
+        with open(path, "w") as f:
+            f.write("\n".join(header + ["Frames: %d" % len(out),
+                                        "Frame Time: %.7f" % (frame_time * step)] + out) + "\n")
+        sizes += os.path.getsize(path)
+    return sizes
+
+
+def timed(cmd):
+    t = time.perf_counter()
+    r = subprocess.run(cmd, capture_output=True, text=True, env=ENV)
+    return time.perf_counter() - t, r
+
+
+def main():
+    shutil.rmtree(WORK, ignore_errors=True)
+    takes, db = os.path.join(WORK, "takes"), os.path.join(WORK, "db")
+    size = make_takes(takes)
+    print("%d takes, %.1f MB of BVH" % (N, size / 1e6))
+    mocapdb = os.path.join(BIN, "mocap-db")
+
+    seconds, r = timed([mocapdb, "add", db, takes, "--stats"])
+    print("add: %.1f s (%.1f takes/s); %s" % (seconds, N / seconds, r.stderr.strip()))
+
+    expr = "duration > 5 and frame_rate >= 60 and RightKnee.max > 10"
+    walls, selects, reads = [], [], []
+    for _ in range(7):
+        seconds, r = timed([mocapdb, "query", db, expr, "--json", "--stats"])
+        walls.append(seconds)
+        m = re.search(r"catalog read ([0-9.e-]+) s, select ([0-9.e-]+) s, (\d+) matched", r.stderr)
+        reads.append(float(m.group(1)))
+        selects.append(float(m.group(2)))
+        matched = int(m.group(3))
+    print("query '%s': %d of %d matched; median of 7: whole program %.1f ms, catalog read "
+          "%.1f ms, select %.2f ms" % (expr, matched, N, 1e3 * statistics.median(walls),
+                                       1e3 * statistics.median(reads),
+                                       1e3 * statistics.median(selects)))
+
+    clip = os.path.join(takes, "take0007.bvh")
+    fast, slow = [], []
+    for _ in range(3):
+        _, r = timed([mocapdb, "similar", db, clip, "--frames", "30:89", "--json", "--stats"])
+        fast.append(float(re.search(r"; ([0-9.e-]+) s", r.stderr).group(1)))
+        pruned, fast_stats = json.loads(r.stdout), r.stderr.strip()
+        _, r = timed([mocapdb, "similar", db, clip, "--frames", "30:89", "--json", "--stats",
+                      "--brute-force"])
+        slow.append(float(re.search(r"; ([0-9.e-]+) s", r.stderr).group(1)))
+        brute = json.loads(r.stdout)
+    print("similar (60-frame clip of take0007, top 10): pruned %.3f s, brute force %.3f s "
+          "(medians of 3): %.1fx; same ranking: %s; first: %s %d:%d" % (
+              statistics.median(fast), statistics.median(slow),
+              statistics.median(slow) / statistics.median(fast), pruned == brute,
+              pruned[0]["name"], pruned[0]["first_frame"], pruned[0]["last_frame"]))
+    print("  " + fast_stats)
+
+    reference = None
+    for ranks in (1, 2, 4):
+        out = os.path.join(WORK, "index-%d" % ranks)
+        cmd = [mocapdb, "batch", db, "index", out]
+        if ranks > 1:
+            cmd = ["mpirun", "--oversubscribe", "-np", str(ranks)] + cmd
+        seconds, r = timed(cmd)
+        with open(os.path.join(out, "batch.json"), "rb") as f:
+            report = f.read()
+        same = reference is None or report == reference
+        reference = reference or report
+        print("batch index, %d rank(s): %.1f s (%.1f takes/s), exit %d, report identical to "
+              "1 rank: %s" % (ranks, seconds, N / seconds, r.returncode, same))
+
+
+if __name__ == "__main__":
+    main()
