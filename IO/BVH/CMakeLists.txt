@@ -1,7 +1,9 @@
 set(classes
-  vtkMocapBVHReader)
+  vtkMocapBVHReader
+  vtkMocapBVHWriter)
 
 set(nowrap_classes
+  MocapBVHEncoder
   MocapBVHParser
   MocapBVHKinematics)
 
