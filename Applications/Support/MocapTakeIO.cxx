@@ -2,6 +2,7 @@
 
 #include "MocapApplication.h"
 #include "vtkMocapBVHReader.h"
+#include "vtkMocapBVHWriter.h"
 #include "vtkMocapC3DReader.h"
 #include "vtkMocapC3DWriter.h"
 #include "vtkMocapCSVWriter.h"
@@ -89,6 +90,13 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(
 vtkSmartPointer<vtkAlgorithm> MakeWriter(
   const std::string& extension, const std::string& path, const LoadedTake& take)
 {
+  if (extension == "bvh")
+  {
+    auto writer = vtkSmartPointer<vtkMocapBVHWriter>::New();
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(take.Take);
+    return writer;
+  }
   if (extension == "c3d")
   {
     auto writer = vtkSmartPointer<vtkMocapC3DWriter>::New();
@@ -170,7 +178,7 @@ std::vector<std::string> ReadableExtensions()
 std::vector<std::string> WritableExtensions()
 {
   std::vector<std::string> known;
-  for (const char* e : { "h5", "csv", "c3d", "trc" })
+  for (const char* e : { "h5", "csv", "c3d", "trc", "bvh" })
   {
     if (MakeWriter(e, "", LoadedTake()))
     {

@@ -9,3 +9,9 @@ if (TARGET MocapVTK::IOBVH AND TARGET MocapVTK::IOC3D AND TARGET MocapVTK::IOHDF
       MocapVTK::CommonCore
     LABELS data)
 endif ()
+if (TARGET MocapVTK::IOBVH AND TARGET MocapVTK::IOC3D)
+  mocap_add_gtest(TestMocapEditFilters
+    SOURCES TestMocapEditFilters.cxx
+    LINK MocapVTK::FiltersEditing MocapVTK::IOBVH MocapVTK::IOC3D MocapVTK::CommonCore
+    LABELS data)
+endif ()

@@ -2,3 +2,7 @@ mocap_add_gtest(TestMocapBVHReader
   SOURCES TestMocapBVHReader.cxx
   LINK MocapVTK::IOBVH MocapVTK::CommonCore
   LABELS data)
+mocap_add_gtest(TestMocapBVHWriter
+  SOURCES TestMocapBVHWriter.cxx
+  LINK MocapVTK::IOBVH MocapVTK::CommonCore
+  LABELS data)
