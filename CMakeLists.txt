@@ -29,6 +29,12 @@ set(MOCAP_DATA_DIR "" CACHE PATH
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore IOCore IOImage ImagingCore
   ParallelCore ParallelMPI)
+# Rendering (Rendering/*, mocap-figure, mocap-editor): Debian's VTK has all of these.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation FiltersSources
+  FiltersHybrid ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
+  IOExportPDF IOExportGL2PS RenderingGL2PSOpenGL2 InteractionStyle InteractionWidgets IOMovie
+  IOOggTheora ImagingCore)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 if (MOCAP_WRAP_PYTHON)

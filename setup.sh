@@ -43,4 +43,6 @@ build/bin/mocap-index Data/01_01.bvh results/01_01_index.png --row-height 8 \
 build/bin/mocap-index Data/01_01.bvh results/01_01_velocity.png --row-height 8 \
   --plane-normal y --derivative 1 --mode physical &&
   echo "wrote results/01_01_velocity.png (elevation angles, differentiated in deg/s)"
+build/bin/mocap-figure Data/01_01.bvh -o results/01_01_figure.png &&
+  echo "wrote results/01_01_figure.png (labelled figure: strips, key poses, angle plot)"
 echo "== done: programs in build/bin, results in results/, Python: source build/mocapvtk-env.sh"

@@ -19,3 +19,9 @@ foreach (optional_module IN ITEMS IOHDF5 IOC3D IOTRC IOSensorTable)
     target_link_libraries(MocapApplicationSupport PRIVATE MocapVTK::${optional_module})
   endif ()
 endforeach ()
+
+# The X display check (and private Xvfb) of the programs that render.
+find_package(X11 REQUIRED)
+add_library(MocapDisplaySupport STATIC MocapDisplay.cxx)
+target_include_directories(MocapDisplaySupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(MocapDisplaySupport PRIVATE X11::X11)

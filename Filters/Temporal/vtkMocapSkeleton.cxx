@@ -43,7 +43,7 @@ int vtkMocapSkeleton::RequestInformation(
   vtkIdType frames = 0;
   int joints = 0;
   double rate = 0.0, start = 0.0;
-  (void)joints;
+  if (!vtkMocapTake::GetTakeInformation(inInfo, frames, joints, rate, start))
   {
     // A source that does not publish the take keys: the whole take is needed anyway, so it is
     // brought up to date here once and its times are read from its field data.

@@ -16,3 +16,9 @@ add_test(NAME "Applications.TestMocapEdit"
 set_tests_properties("Applications.TestMocapEdit" PROPERTIES
   LABELS "app"
   ENVIRONMENT "MOCAP_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};MOCAP_DATA_DIR=${MOCAP_DATA_DIR};MOCAP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+add_test(NAME "Applications.TestMocapFigure"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapFigure.py")
+set_tests_properties("Applications.TestMocapFigure" PROPERTIES
+  LABELS "app"
+  ENVIRONMENT "MOCAP_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};MOCAP_DATA_DIR=${MOCAP_DATA_DIR};MOCAP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

@@ -10,7 +10,10 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkPassThrough.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -45,6 +48,30 @@ vtkSmartPointer<vtkPolyData> ChainTake()
   }
   return take;
 }
+
+// A source that publishes the take information keys and counts its executions.
+class KeyedSource : public vtkPolyDataAlgorithm
+{
+public:
+  static KeyedSource* New();
+  vtkTypeMacro(KeyedSource, vtkPolyDataAlgorithm);
+  int Runs = 0;
+
+protected:
+  KeyedSource() { this->SetNumberOfInputPorts(0); }
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    vtkMocapTake::SetTakeInformation(out->GetInformationObject(0), 10, 4, 10.0, 1.0);
+    return 1;
+  }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    ++this->Runs;
+    vtkPolyData::GetData(out)->ShallowCopy(ChainTake());
+    return 1;
+  }
+};
+vtkStandardNewMacro(KeyedSource);
 
 int CountExecutions(vtkAlgorithm* algorithm, int* counter)
 {
@@ -120,6 +147,22 @@ TEST(Skeleton, PublishesTheFrameTimes)
   const double* range = info->Get(SDDP::TIME_RANGE());
   EXPECT_DOUBLE_EQ(range[0], 1.0);
   EXPECT_DOUBLE_EQ(range[1], 1.9);
+}
+
+TEST(Skeleton, TimeStepsFromTheInformationKeysWithoutReading)
+{
+  vtkNew<KeyedSource> source;
+  vtkNew<vtkMocapSkeleton> skeleton;
+  skeleton->SetInputConnection(source->GetOutputPort());
+  skeleton->UpdateInformation();
+  vtkInformation* info = skeleton->GetOutputInformation(0);
+  ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 10);
+  EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[9], 1.9);
+  EXPECT_EQ(source->Runs, 0);
+  skeleton->UpdateTimeStep(1.3);
+  skeleton->UpdateTimeStep(1.8);
+  EXPECT_EQ(source->Runs, 1);
+  EXPECT_EQ(skeleton->GetLastFrame(), 8);
 }
 
 TEST(Skeleton, TheTakeAtTheRequestedTime)

@@ -1,0 +1,7 @@
+set(classes
+  vtkMocapAngleChart
+  vtkMocapChartExport
+  vtkMocapTimeMarks)
+
+vtk_module_add_module(MocapVTK::RenderingCharts
+  CLASSES ${classes})

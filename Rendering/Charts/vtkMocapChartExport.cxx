@@ -1,0 +1,124 @@
+#include "vtkMocapChartExport.h"
+
+#include "MocapAtomicFile.h"
+
+#include "vtkGL2PSExporter.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPDFExporter.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+
+vtkStandardNewMacro(vtkMocapChartExport);
+
+namespace
+{
+std::string LowerExtension(const std::string& path)
+{
+  const std::size_t dot = path.rfind('.');
+  const std::size_t slash = path.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool NonEmptyFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  return in.good() && in.tellg() > 0;
+}
+} // namespace
+
+bool vtkMocapChartExport::IsWritable(const std::string& path)
+{
+  const std::string ext = LowerExtension(path);
+  return ext == "png" || ext == "svg" || ext == "pdf";
+}
+
+std::string vtkMocapChartExport::Write(vtkRenderWindow* window, const std::string& path)
+{
+  if (!window)
+  {
+    return path + ": no window to write";
+  }
+  const std::string ext = LowerExtension(path);
+  if (!IsWritable(path))
+  {
+    return path + ": unknown picture format (use .png, .svg or .pdf)";
+  }
+  window->Render();
+  std::string error;
+  const bool ok = mocap::WriteAtomically(
+    path,
+    [&](const std::string& temporary, std::string& why) {
+      if (ext == "png")
+      {
+        vtkNew<vtkWindowToImageFilter> grab;
+        grab->SetInput(window);
+        grab->SetInputBufferTypeToRGB();
+        grab->ReadFrontBufferOff();
+        grab->Update();
+        vtkNew<vtkPNGWriter> writer;
+        writer->SetInputConnection(grab->GetOutputPort());
+        writer->SetFileName(temporary.c_str());
+        writer->Write();
+        if (writer->GetErrorCode() != 0)
+        {
+          why = "cannot write the PNG";
+          return false;
+        }
+        return true;
+      }
+      if (ext == "pdf")
+      {
+        vtkNew<vtkPDFExporter> exporter;
+        exporter->SetRenderWindow(window);
+        exporter->SetFileName(temporary.c_str());
+        exporter->Write();
+      }
+      else
+      {
+        // GL2PS appends the extension to the prefix it is given.
+        const std::string prefix = temporary + ".gl2ps";
+        vtkNew<vtkGL2PSExporter> exporter;
+        exporter->SetRenderWindow(window);
+        exporter->SetFileFormatToSVG();
+        exporter->CompressOff();
+        exporter->SetSortToOff();
+        exporter->DrawBackgroundOn();
+        exporter->TextAsPathOff();
+        exporter->SetFilePrefix(prefix.c_str());
+        exporter->Write();
+        if (std::rename((prefix + ".svg").c_str(), temporary.c_str()) != 0)
+        {
+          std::remove((prefix + ".svg").c_str());
+          why = "the SVG exporter wrote nothing";
+          return false;
+        }
+      }
+      if (!NonEmptyFile(temporary))
+      {
+        why = "the " + ext + " exporter wrote nothing";
+        return false;
+      }
+      return true;
+    },
+    error);
+  return ok ? std::string() : path + ": " + error;
+}
+
+void vtkMocapChartExport::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

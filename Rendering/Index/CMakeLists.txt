@@ -1,0 +1,6 @@
+set(classes
+  vtkMocapIndexChart
+  vtkMocapStripPlot)
+
+vtk_module_add_module(MocapVTK::RenderingIndex
+  CLASSES ${classes})

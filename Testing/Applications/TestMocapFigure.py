@@ -1,0 +1,113 @@
+"""End-to-end tests of mocap-figure: a figure with no display, no Xvfb, bad input and usage,
+several inputs, SVG, and a video."""
+import os
+import struct
+import subprocess
+import tempfile
+import unittest
+
+BIN = os.environ["MOCAP_BIN_DIR"]
+SOURCE = os.environ["MOCAP_SOURCE_DIR"]
+DATA = os.environ.get("MOCAP_DATA_DIR", "")
+FIGURE = os.path.join(BIN, "mocap-figure")
+SAMPLE = os.path.join(SOURCE, "Data", "01_01.bvh")
+
+
+def run(args, env=None):
+    environment = dict(os.environ)
+    environment.pop("DISPLAY", None)  # every run here starts without a display
+    if env:
+        environment.update(env)
+    return subprocess.run([FIGURE] + args, capture_output=True, text=True, env=environment,
+                          timeout=300)
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", path
+    return struct.unpack(">II", head[16:24])
+
+
+class MocapFigure(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="mocap-figure-")
+
+    def test_figure_without_a_display(self):
+        out = os.path.join(self.dir, "01_01.png")
+        r = run([SAMPLE, "-o", out])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(png_size(out), (1600, 900))
+        # A blank picture compresses to a few kB; the figure has strips, poses and a plot.
+        self.assertGreater(os.path.getsize(out), 100000)
+
+    def test_size_and_parts(self):
+        out = os.path.join(self.dir, "small.png")
+        r = run([SAMPLE, "-o", out, "--size", "800x400", "--parts", "index,poses"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(png_size(out), (800, 400))
+
+    def test_no_xvfb_is_a_one_line_message(self):
+        out = os.path.join(self.dir, "none.png")
+        r = run([SAMPLE, "-o", out], env={"PATH": "/nonexistent"})
+        self.assertEqual(r.returncode, 1, r.stderr)
+        lines = r.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stderr)
+        self.assertIn("install", lines[0])
+        self.assertIn("xvfb", lines[0].lower())
+        self.assertFalse(os.path.exists(out))
+
+    def test_bad_input_and_usage(self):
+        missing = os.path.join(self.dir, "missing.bvh")
+        r = run([missing, "-o", os.path.join(self.dir, "x.png")])
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("missing.bvh", r.stderr)
+        r = run([SAMPLE, "-o", os.path.join(self.dir, "x.png"), "--parts", "index,sky"])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("sky", r.stderr)
+        r = run([SAMPLE, "-o", os.path.join(self.dir, "x.tiff")])
+        self.assertEqual(r.returncode, 2)
+        r = run([SAMPLE, "-o", SAMPLE])
+        self.assertEqual(r.returncode, 2)
+
+    def test_several_inputs_make_a_folder_of_figures(self):
+        folder = os.path.join(self.dir, "figures")
+        inputs = [SAMPLE]
+        if DATA and os.path.exists(os.path.join(DATA, "bvh-python", "test_mocapbank.bvh")):
+            inputs.append(os.path.join(DATA, "bvh-python", "test_mocapbank.bvh"))
+        else:
+            inputs.append(os.path.join(SOURCE, "Data", "01_01.bvh"))
+        r = run(inputs + ["-o", folder + "/", "--size", "640x480", "-j", "2"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        names = sorted(os.listdir(folder))
+        self.assertEqual(len(names), 2, names)
+        for name in names:
+            self.assertEqual(png_size(os.path.join(folder, name)), (640, 480))
+
+    def test_svg_of_the_plots(self):
+        out = os.path.join(self.dir, "plots.svg")
+        r = run([SAMPLE, "-o", out, "--size", "1000x700"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(out, encoding="utf-8", errors="replace") as f:
+            svg = f.read()
+        self.assertIn("<svg", svg)
+        self.assertIn("time (s)", svg)
+        self.assertIn("RightKnee", svg)
+
+    def test_video(self):
+        out = os.path.join(self.dir, "take.mp4")
+        r = run([SAMPLE, "-o", os.path.join(self.dir, "v.png"), "--size", "640x360",
+                 "--video", out, "--fps", "2", "--video-size", "320x240"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        if os.path.exists(out):  # ffmpeg installed
+            with open(out, "rb") as f:
+                self.assertEqual(f.read(12)[4:8], b"ftyp")
+        else:
+            ogv = os.path.join(self.dir, "take.ogv")
+            with open(ogv, "rb") as f:
+                self.assertEqual(f.read(4), b"OggS")
+            self.assertGreater(os.path.getsize(ogv), 10000)
+
+
+if __name__ == "__main__":
+    unittest.main()
