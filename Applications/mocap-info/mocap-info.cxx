@@ -1,11 +1,13 @@
 // mocap-info FILE [--json]: what a take holds, at a glance.
 #include "MocapApplication.h"
 #include "MocapTakeIO.h"
+#include "MocapTakeArrays.h"
 #include "vtkMocapTake.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -63,6 +65,22 @@ nlohmann::json Summary(const std::string& path, const mocap::app::LoadedTake& lo
   j["joints"] = list;
   j["has_orientation"] = vtkMocapTake::HasOrientation(take);
   j["missing_samples"] = vtkMocapTake::GetNumberOfMissingSamples(take);
+  // Valid 2: made by a filter (mocap-fill's gap fill and joint limits); the limits' own count
+  // where the file kept it.
+  long long made = 0;
+  if (auto* valid = take->GetPointData()->GetArray(mocap::arrays::Valid))
+  {
+    for (vtkIdType i = 0; i < valid->GetNumberOfTuples(); ++i)
+    {
+      made += valid->GetTuple1(i) == mocap::Filled;
+    }
+  }
+  j["filled_samples"] = made;
+  if (take->GetFieldData()->GetAbstractArray("ClampedSamples"))
+  {
+    j["clamped_samples"] = static_cast<long long>(
+      vtkMocapTake::GetFieldDouble(take->GetFieldData(), "ClampedSamples", 0));
+  }
   if (loaded.Analog)
   {
     // the first column is the time of each analog sample
@@ -101,6 +119,12 @@ void PrintText(const nlohmann::json& j)
   line("missing samples",
     std::to_string(static_cast<long long>(j["missing_samples"])) + " of " +
       std::to_string(samples));
+  line("filled samples", std::to_string(static_cast<long long>(j["filled_samples"])) +
+      " (Valid 2: made by mocap-fill, or moved by its joint limits)");
+  if (j.contains("clamped_samples"))
+  {
+    line("clamped samples", std::to_string(static_cast<long long>(j["clamped_samples"])));
+  }
   if (j.contains("analog_channels"))
   {
     line("analog channels", std::to_string(static_cast<long long>(j["analog_channels"])));

@@ -11,3 +11,20 @@ mocap_add_benchmark(BenchC3DReader
 mocap_add_benchmark(BenchMotionIndex
   SOURCES BenchMotionIndex.cxx
   LINK MocapVTK::FiltersMotionIndex MocapVTK::CommonCore)
+# Gap filling (Documentation/Interpolation.md): accuracy on the corpus (a plain program) and
+# speed on a one-hour take (Google Benchmark).
+if (TARGET MocapVTK::FiltersInterpolation)
+  add_executable(BenchGapFillAccuracy BenchGapFillAccuracy.cxx)
+  target_link_libraries(BenchGapFillAccuracy PRIVATE
+    MocapApplicationSupport MocapVTK::FiltersInterpolation MocapVTK::CommonCore)
+  set_target_properties(BenchGapFillAccuracy PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/benchmarks")
+endif ()
+if (TARGET MocapVTK::FiltersInterpolation)
+  mocap_add_benchmark(BenchGapFill
+    SOURCES BenchGapFill.cxx
+    LINK MocapApplicationSupport MocapVTK::FiltersInterpolation MocapVTK::CommonCore)
+  if (TARGET BenchGapFill)
+    target_compile_definitions(BenchGapFill PRIVATE MOCAP_DATA_DIR_DEFAULT="${MOCAP_DATA_DIR}")
+  endif ()
+endif ()

@@ -1,0 +1,1199 @@
+#include "MocapGapFill.h"
+
+#include "MocapParallel.h"
+#include "MocapQuaternion.h"
+#include "MocapTakeArrays.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <random>
+
+namespace mocap
+{
+namespace interp
+{
+namespace
+{
+using Vec3 = Eigen::Vector3d;
+
+// Knots a not-a-knot spline takes on each side of a gap. The influence of a knot on a cubic
+// spline decays by about 2 - sqrt(3) = 0.268 per knot, so 40 knots away it is 1e-23 of the
+// value: the windowed spline equals the spline through all measured samples to rounding.
+constexpr int SplineKnotsPerSide = 40;
+// Hidden-stretch trials per gap for Method::Auto.
+constexpr int AutoTrials = 4;
+// Gaps up to this many frames are left to the spline by Auto without trials (the benchmark
+// shows every method within a few per cent of it there).
+constexpr long long AutoShortGap = 4;
+
+const char* const MethodNames[MethodCount] = { "auto",  "bezier", "linear", "spline",
+                                               "pchip", "rigid",  "pca" };
+
+/// A stretch of one joint that reads as missing (a trial of Auto or alpha = fit).
+struct Hidden
+{
+  int Joint = -1;
+  long long First = 0;
+  long long Last = -1;
+};
+
+class Filler
+{
+public:
+  Filler(const TakeArrays& take, const std::vector<std::uint8_t>& known, const Settings& s)
+    : T(take)
+    , KnownMask(known)
+    , S(s)
+  {
+  }
+
+  bool Known(long long f, int j, const Hidden& h) const
+  {
+    if (f < 0 || f >= this->T.Frames)
+    {
+      return false;
+    }
+    if (j == h.Joint && f >= h.First && f <= h.Last)
+    {
+      return false;
+    }
+    return this->KnownMask[f * this->T.Joints + j] != 0;
+  }
+  Vec3 P(long long f, int j) const
+  {
+    return Eigen::Map<const Vec3>(this->T.Positions + 3 * (f * this->T.Joints + j));
+  }
+
+  /// Fill frames first..last of joint j (bounded by known frames first-1 and last+1) with
+  /// `method` into `out` (3 x L). Sets `used` to the method actually used and `note` to a
+  /// fallback reason. `alpha` < 0 means: as the settings say.
+  void Fill(Method method, int j, long long first, long long last, const Hidden& h,
+            Eigen::Matrix3Xd& out, Method& used, std::string& note) const;
+
+  /// The alpha of AlphaMode::Fit for gaps of `length` frames (least squares over hidden
+  /// stretches of the take's measured data); ContinuousAlpha when no stretch can be hidden.
+  double FitAlpha(long long length) const;
+
+  std::map<long long, double> FittedAlpha;
+
+private:
+  bool TwoFramesContext(int j, long long first, long long last, const Hidden& h) const
+  {
+    return this->Known(first - 2, j, h) && this->Known(last + 2, j, h);
+  }
+  void Linear(int j, long long first, long long last, Eigen::Matrix3Xd& out) const;
+  void Bezier(int j, long long first, long long last, double alpha, Eigen::Matrix3Xd& out) const;
+  void Spline(int j, long long first, long long last, const Hidden& h, bool pchip,
+              Eigen::Matrix3Xd& out) const;
+  bool Rigid(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
+             std::string& note) const;
+  bool Pca(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
+           std::string& note) const;
+  Method ChooseAuto(int j, long long first, long long last, std::string& note) const;
+  /// Joints other than j known on every frame of [a, b].
+  std::vector<int> KnownThroughout(int j, long long a, long long b) const;
+
+  const TakeArrays& T;
+  const std::vector<std::uint8_t>& KnownMask;
+  const Settings& S;
+};
+
+double T01(long long k, long long s, long long e)
+{
+  return static_cast<double>(k - s) / static_cast<double>(e - s);
+}
+
+void Filler::Linear(int j, long long first, long long last, Eigen::Matrix3Xd& out) const
+{
+  const long long s = first - 1, e = last + 1;
+  const Vec3 p0 = this->P(s, j), p3 = this->P(e, j);
+  for (long long k = first; k <= last; ++k)
+  {
+    const double t = T01(k, s, e);
+    out.col(k - first) = (1.0 - t) * p0 + t * p3;
+  }
+}
+
+void Filler::Bezier(int j, long long first, long long last, double alpha,
+                    Eigen::Matrix3Xd& out) const
+{
+  const long long s = first - 1, e = last + 1;
+  for (long long k = first; k <= last; ++k)
+  {
+    out.col(k - first) = BezierPoint(this->P(s - 1, j), this->P(s, j), this->P(e, j),
+                                     this->P(e + 1, j), alpha, T01(k, s, e));
+  }
+}
+
+void Filler::Spline(int j, long long first, long long last, const Hidden& h, bool pchip,
+                    Eigen::Matrix3Xd& out) const
+{
+  const int perSide = pchip ? 2 : SplineKnotsPerSide;
+  std::vector<long long> before, after;
+  for (long long f = first - 1; f >= 0 && static_cast<int>(before.size()) < perSide; --f)
+  {
+    if (this->Known(f, j, h))
+    {
+      before.push_back(f);
+    }
+  }
+  for (long long f = last + 1; f < this->T.Frames && static_cast<int>(after.size()) < perSide; ++f)
+  {
+    if (this->Known(f, j, h))
+    {
+      after.push_back(f);
+    }
+  }
+  std::vector<double> x;
+  x.reserve(before.size() + after.size());
+  for (auto it = before.rbegin(); it != before.rend(); ++it)
+  {
+    x.push_back(static_cast<double>(*it));
+  }
+  for (long long f : after)
+  {
+    x.push_back(static_cast<double>(f));
+  }
+  Eigen::MatrixXd y(x.size(), 3);
+  for (std::size_t i = 0; i < x.size(); ++i)
+  {
+    y.row(static_cast<Eigen::Index>(i)) = this->P(static_cast<long long>(x[i]), j).transpose();
+  }
+  std::vector<double> xs;
+  for (long long k = first; k <= last; ++k)
+  {
+    xs.push_back(static_cast<double>(k));
+  }
+  Eigen::MatrixXd values;
+  if (pchip)
+  {
+    mocap::interp::Pchip(x, y, xs, values);
+  }
+  else
+  {
+    NotAKnotSpline(x, y, xs, values);
+  }
+  out = values.transpose();
+}
+
+std::vector<int> Filler::KnownThroughout(int j, long long a, long long b) const
+{
+  std::vector<int> result;
+  const Hidden none;
+  for (int i = 0; i < this->T.Joints; ++i)
+  {
+    if (i == j)
+    {
+      continue;
+    }
+    bool all = true;
+    for (long long f = a; f <= b && all; ++f)
+    {
+      all = this->Known(f, i, none);
+    }
+    if (all)
+    {
+      result.push_back(i);
+    }
+  }
+  return result;
+}
+
+// Frames near the gap [s, e] (within `window`) where joint j and every joint of `others` are
+// known, at most `cap` of them, evenly strided.
+std::vector<long long> TrainingFrames(const Filler& filler, long long frames, int j,
+                                      const std::vector<int>& others, long long s, long long e,
+                                      long long window, std::size_t cap, const Hidden& h)
+{
+  std::vector<long long> all;
+  const long long a = std::max<long long>(0, s - window);
+  const long long b = std::min<long long>(frames - 1, e + window);
+  for (long long f = a; f <= b; ++f)
+  {
+    bool ok = filler.Known(f, j, h);
+    for (std::size_t i = 0; ok && i < others.size(); ++i)
+    {
+      ok = filler.Known(f, others[i], h);
+    }
+    if (ok)
+    {
+      all.push_back(f);
+    }
+  }
+  if (all.size() <= cap)
+  {
+    return all;
+  }
+  std::vector<long long> picked;
+  const double step = static_cast<double>(all.size()) / static_cast<double>(cap);
+  for (std::size_t i = 0; i < cap; ++i)
+  {
+    picked.push_back(all[static_cast<std::size_t>(i * step)]);
+  }
+  return picked;
+}
+
+bool Filler::Rigid(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
+                   std::string& note) const
+{
+  const long long s = first - 1, e = last + 1;
+  const std::vector<int> candidates = this->KnownThroughout(j, s, e);
+  if (candidates.size() < 3)
+  {
+    note = "fewer than 3 neighbours measured through the gap";
+    return false;
+  }
+  // Rigidity: the spread of each candidate's distance to j over frames near the gap.
+  struct Score
+  {
+    int Joint;
+    double Spread;
+  };
+  std::vector<Score> scores;
+  const long long window = std::max<long long>(120, 4 * (e - s));
+  for (int i : candidates)
+  {
+    const auto frames = TrainingFrames(*this, this->T.Frames, j, { i }, s, e, window, 120, h);
+    if (frames.size() < 3)
+    {
+      continue;
+    }
+    double sum = 0.0, sum2 = 0.0;
+    for (long long f : frames)
+    {
+      const double d = (this->P(f, i) - this->P(f, j)).norm();
+      sum += d;
+      sum2 += d * d;
+    }
+    const double n = static_cast<double>(frames.size());
+    const double mean = sum / n;
+    const double var = std::max(0.0, sum2 / n - mean * mean);
+    scores.push_back({ i, std::sqrt(var) + 1e-6 * mean });
+  }
+  std::sort(scores.begin(), scores.end(),
+            [](const Score& a, const Score& b) { return a.Spread < b.Spread; });
+  // Take the most rigid neighbours, skipping any nearly collinear with those taken.
+  std::vector<int> chosen;
+  for (const auto& sc : scores)
+  {
+    if (chosen.size() == 4)
+    {
+      break;
+    }
+    if (chosen.size() == 2)
+    {
+      const Vec3 a = this->P(s, chosen[0]), b = this->P(s, chosen[1]), c = this->P(s, sc.Joint);
+      const double area = (b - a).cross(c - a).norm();
+      const double scale = std::max((b - a).squaredNorm(), (c - a).squaredNorm());
+      if (area < 0.05 * scale)
+      {
+        continue;
+      }
+    }
+    chosen.push_back(sc.Joint);
+  }
+  if (chosen.size() < 3)
+  {
+    note = "no 3 non-collinear neighbours keep their distances";
+    return false;
+  }
+  const auto n = static_cast<Eigen::Index>(chosen.size());
+  auto cloud = [&](long long f)
+  {
+    Eigen::Matrix3Xd m(3, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      m.col(i) = this->P(f, chosen[static_cast<std::size_t>(i)]);
+    }
+    return m;
+  };
+  const Eigen::Matrix3Xd atS = cloud(s), atE = cloud(e);
+  const Vec3 xs = this->P(s, j), xe = this->P(e, j);
+  for (long long k = first; k <= last; ++k)
+  {
+    const Eigen::Matrix3Xd now = cloud(k);
+    const Eigen::Matrix4d fromS = Eigen::umeyama(atS, now, false);
+    const Eigen::Matrix4d fromE = Eigen::umeyama(atE, now, false);
+    const Vec3 ps = fromS.topLeftCorner<3, 3>() * xs + fromS.topRightCorner<3, 1>();
+    const Vec3 pe = fromE.topLeftCorner<3, 3>() * xe + fromE.topRightCorner<3, 1>();
+    const double t = T01(k, s, e);
+    out.col(k - first) = (1.0 - t) * ps + t * pe;
+  }
+  return true;
+}
+
+bool Filler::Pca(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
+                 std::string& note) const
+{
+  const long long s = first - 1, e = last + 1;
+  const std::vector<int> candidates = this->KnownThroughout(j, s, e);
+  if (candidates.size() < 2)
+  {
+    note = "fewer than 2 other trajectories measured through the gap";
+    return false;
+  }
+  const long long window = std::max<long long>(300, 6 * (e - s));
+  // The nearest neighbours (mean distance over frames near the gap) predict the target.
+  std::vector<std::pair<double, int>> near;
+  for (int i : candidates)
+  {
+    const auto frames = TrainingFrames(*this, this->T.Frames, j, { i }, s, e, window, 60, h);
+    if (frames.size() < 3)
+    {
+      continue;
+    }
+    double d = 0.0;
+    for (long long f : frames)
+    {
+      d += (this->P(f, i) - this->P(f, j)).norm();
+    }
+    near.emplace_back(d / static_cast<double>(frames.size()), i);
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<int> predictors;
+  for (std::size_t i = 0; i < near.size() &&
+       predictors.size() < static_cast<std::size_t>(std::max(2, this->S.PcaNeighbours));
+       ++i)
+  {
+    predictors.push_back(near[i].second);
+  }
+  std::vector<long long> train;
+  while (predictors.size() >= 2)
+  {
+    train = TrainingFrames(*this, this->T.Frames, j, predictors, s, e, window, 800, h);
+    if (train.size() >= 3 * predictors.size() + 3 || train.size() >= 40)
+    {
+      break;
+    }
+    // Widen to the whole take before dropping the farthest predictor.
+    train = TrainingFrames(*this, this->T.Frames, j, predictors, s, e, this->T.Frames, 800, h);
+    if (train.size() >= 10)
+    {
+      break;
+    }
+    predictors.pop_back();
+  }
+  if (predictors.size() < 2 || train.size() < 5)
+  {
+    note = "too few frames where the target and its neighbours are all measured";
+    return false;
+  }
+  const auto np = static_cast<Eigen::Index>(predictors.size());
+  const Eigen::Index dims = 3 * (np + 1);
+  // One row per frame: the predictors then the target, relative to the predictors' centroid.
+  auto row = [&](long long f, bool withTarget, Vec3& centroid)
+  {
+    Eigen::RowVectorXd r(dims);
+    centroid.setZero();
+    for (Eigen::Index i = 0; i < np; ++i)
+    {
+      centroid += this->P(f, predictors[static_cast<std::size_t>(i)]);
+    }
+    centroid /= static_cast<double>(np);
+    for (Eigen::Index i = 0; i < np; ++i)
+    {
+      r.segment<3>(3 * i) =
+        (this->P(f, predictors[static_cast<std::size_t>(i)]) - centroid).transpose();
+    }
+    if (withTarget)
+    {
+      r.tail<3>() = (this->P(f, j) - centroid).transpose();
+    }
+    else
+    {
+      r.tail<3>().setZero();
+    }
+    return r;
+  };
+  const auto n = static_cast<Eigen::Index>(train.size());
+  Eigen::MatrixXd X(n, dims);
+  Vec3 c;
+  for (Eigen::Index r = 0; r < n; ++r)
+  {
+    X.row(r) = row(train[static_cast<std::size_t>(r)], true, c);
+  }
+  const Eigen::RowVectorXd mean = X.colwise().mean();
+  X.rowwise() -= mean;
+  Eigen::RowVectorXd scale = (X.colwise().squaredNorm() / static_cast<double>(n)).cwiseSqrt();
+  const double floor = 1e-6 * std::max(1e-300, scale.maxCoeff());
+  for (Eigen::Index i = 0; i < dims; ++i)
+  {
+    scale(i) = std::max(scale(i), floor);
+  }
+  X = X.array().rowwise() / scale.array();
+  const Eigen::MatrixXd cov = (X.transpose() * X) / static_cast<double>(n);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
+  if (eig.info() != Eigen::Success)
+  {
+    note = "the eigen decomposition failed";
+    return false;
+  }
+  // Eigenvalues ascending: keep the largest until the variance fraction is reached, and fewer
+  // components than predictor coordinates so that the predictors determine them.
+  const Eigen::VectorXd values = eig.eigenvalues();
+  const double total = std::max(1e-300, values.sum());
+  Eigen::Index k = 0;
+  double acc = 0.0;
+  while (k < dims && acc / total < this->S.PcaVariance)
+  {
+    acc += values(dims - 1 - k);
+    ++k;
+  }
+  k =
+    std::max<Eigen::Index>(1, std::min<Eigen::Index>(k, std::min<Eigen::Index>(3 * np - 1, n - 1)));
+  const Eigen::MatrixXd V = eig.eigenvectors().rightCols(k);
+  const Eigen::MatrixXd Vp = V.topRows(3 * np);
+  const Eigen::MatrixXd Vt = V.bottomRows(3);
+  const Eigen::LDLT<Eigen::MatrixXd> normal(Vp.transpose() * Vp);
+  auto reconstruct = [&](long long f)
+  {
+    Vec3 centroid;
+    Eigen::RowVectorXd r = row(f, false, centroid);
+    r = (r - mean).array() / scale.array();
+    const Eigen::VectorXd a = normal.solve(Vp.transpose() * r.head(3 * np).transpose());
+    const Vec3 z = Vt * a;
+    Vec3 p;
+    for (int d = 0; d < 3; ++d)
+    {
+      p(d) = z(d) * scale(3 * np + d) + mean(3 * np + d) + centroid(d);
+    }
+    return p;
+  };
+  // The residuals at the gap's bounds are blended out so that the fill meets the measured data.
+  const Vec3 rs = this->P(s, j) - reconstruct(s);
+  const Vec3 re = this->P(e, j) - reconstruct(e);
+  for (long long f = first; f <= last; ++f)
+  {
+    const double t = T01(f, s, e);
+    out.col(f - first) = reconstruct(f) + (1.0 - t) * rs + t * re;
+  }
+  return true;
+}
+
+double Filler::FitAlpha(long long length) const
+{
+  // b(t) = base(t) + alpha g(t): the error is quadratic in alpha, so the least-squares alpha
+  // over all hidden stretches is sum(g . r) / sum(g . g) with r = truth - base.
+  std::mt19937_64 rng(this->S.Seed * 7919ULL + static_cast<unsigned long long>(length));
+  double num = 0.0, den = 0.0;
+  int stretches = 0;
+  const long long F = this->T.Frames;
+  if (F < length + 4)
+  {
+    return ContinuousAlpha(0, length + 1);
+  }
+  std::uniform_int_distribution<long long> pickFrame(2, F - length - 3);
+  std::uniform_int_distribution<int> pickJoint(0, this->T.Joints - 1);
+  const Hidden none;
+  for (int attempt = 0; attempt < 400 && stretches < 40; ++attempt)
+  {
+    const int j = pickJoint(rng);
+    const long long a = pickFrame(rng), b = a + length - 1;
+    bool ok = true;
+    for (long long f = a - 2; f <= b + 2 && ok; ++f)
+    {
+      ok = this->Known(f, j, none);
+    }
+    if (!ok)
+    {
+      continue;
+    }
+    const long long s = a - 1, e = b + 1;
+    const Vec3 p0 = this->P(s, j), p3 = this->P(e, j);
+    const Vec3 d0 = p0 - this->P(s - 1, j), d3 = p3 - this->P(e + 1, j);
+    for (long long k = a; k <= b; ++k)
+    {
+      const double t = T01(k, s, e), u = 1.0 - t;
+      const Vec3 base = (u * u * u + 3 * u * u * t) * p0 + (3 * u * t * t + t * t * t) * p3;
+      const Vec3 g = 3 * u * u * t * d0 + 3 * u * t * t * d3;
+      num += g.dot(this->P(k, j) - base);
+      den += g.dot(g);
+    }
+    ++stretches;
+  }
+  if (stretches == 0 || !(den > 0.0))
+  {
+    return ContinuousAlpha(0, length + 1);
+  }
+  return num / den;
+}
+
+Method Filler::ChooseAuto(int j, long long first, long long last, std::string& note) const
+{
+  const long long length = last - first + 1;
+  if (length <= AutoShortGap)
+  {
+    return Method::CubicSpline;
+  }
+  const Method candidates[] = { Method::CubicSpline, Method::Pca, Method::Rigid };
+  bool usable[3] = { true, true, true };
+  {
+    // A method that cannot fill the real gap is no candidate.
+    Eigen::Matrix3Xd scratch(3, length);
+    Method used;
+    std::string why;
+    const Hidden none;
+    for (int c = 1; c < 3; ++c)
+    {
+      this->Fill(candidates[c], j, first, last, none, scratch, used, why);
+      usable[c] = used == candidates[c];
+    }
+  }
+  std::mt19937_64 rng((this->S.Seed * 1000003ULL) ^ (static_cast<unsigned long long>(j) << 40) ^
+                      static_cast<unsigned long long>(first));
+  const long long F = this->T.Frames;
+  double sse[3] = { 0.0, 0.0, 0.0 };
+  int trials = 0;
+  if (F >= length + 6)
+  {
+    std::uniform_int_distribution<long long> pick(2, F - length - 3);
+    const Hidden none;
+    for (int attempt = 0; attempt < 60 && trials < AutoTrials; ++attempt)
+    {
+      const long long a = pick(rng), b = a + length - 1;
+      if (b >= first - 2 && a <= last + 2)
+      {
+        continue; // must not overlap the gap or its context
+      }
+      bool ok = true;
+      for (long long f = a - 2; f <= b + 2 && ok; ++f)
+      {
+        ok = this->Known(f, j, none);
+      }
+      if (!ok)
+      {
+        continue;
+      }
+      const Hidden hide{ j, a, b };
+      Eigen::Matrix3Xd est(3, length);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!usable[c])
+        {
+          continue;
+        }
+        Method used;
+        std::string why;
+        this->Fill(candidates[c], j, a, b, hide, est, used, why);
+        for (long long k = a; k <= b; ++k)
+        {
+          sse[c] += (est.col(k - a) - this->P(k, j)).squaredNorm();
+        }
+      }
+      ++trials;
+    }
+  }
+  if (trials == 0)
+  {
+    note = "no stretch of this joint to try methods on; chosen by gap length";
+    if (length > 10 && usable[1])
+    {
+      return Method::Pca;
+    }
+    return Method::CubicSpline;
+  }
+  int best = 0;
+  for (int c = 1; c < 3; ++c)
+  {
+    if (usable[c] && sse[c] < sse[best])
+    {
+      best = c;
+    }
+  }
+  return candidates[best];
+}
+
+void Filler::Fill(Method method, int j, long long first, long long last, const Hidden& h,
+                  Eigen::Matrix3Xd& out, Method& used, std::string& note) const
+{
+  out.resize(3, last - first + 1);
+  if (method == Method::Auto)
+  {
+    method = this->ChooseAuto(j, first, last, note);
+  }
+  const bool context2 = this->TwoFramesContext(j, first, last, h);
+  if (!context2 && method != Method::Linear)
+  {
+    note = "fewer than two measured frames on a side: linear";
+    method = Method::Linear;
+  }
+  used = method;
+  switch (method)
+  {
+    case Method::Linear:
+      this->Linear(j, first, last, out);
+      return;
+    case Method::Bezier:
+    {
+      double alpha = this->S.AlphaValue;
+      const long long s = first - 1, e = last + 1;
+      if (this->S.Alpha == AlphaMode::Auto)
+      {
+        alpha = ContinuousAlpha(s, e);
+      }
+      else if (this->S.Alpha == AlphaMode::Fit)
+      {
+        auto it = this->FittedAlpha.find(last - first + 1);
+        alpha = it != this->FittedAlpha.end() ? it->second : ContinuousAlpha(s, e);
+      }
+      this->Bezier(j, first, last, alpha, out);
+      return;
+    }
+    case Method::Pchip:
+      this->Spline(j, first, last, h, true, out);
+      return;
+    case Method::Rigid:
+    case Method::Pca:
+    {
+      std::string why;
+      const bool ok = method == Method::Rigid ? this->Rigid(j, first, last, h, out, why)
+                                              : this->Pca(j, first, last, h, out, why);
+      if (ok)
+      {
+        return;
+      }
+      note = why + ": spline";
+      used = Method::CubicSpline;
+      break;
+    }
+    default:
+      break;
+  }
+  this->Spline(j, first, last, h, false, out);
+}
+
+// Parents before children (the order of a walk from the roots).
+std::vector<int> RootFirstOrder(const std::vector<int>& parents)
+{
+  const int J = static_cast<int>(parents.size());
+  std::vector<std::vector<int>> children(J);
+  std::vector<int> order;
+  for (int j = 0; j < J; ++j)
+  {
+    if (parents[j] < 0 || parents[j] >= J)
+    {
+      order.push_back(j);
+    }
+    else
+    {
+      children[parents[j]].push_back(j);
+    }
+  }
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    for (int c : children[order[i]])
+    {
+      order.push_back(c);
+    }
+  }
+  return order;
+}
+} // namespace
+
+const char* MethodName(Method method)
+{
+  const int i = static_cast<int>(method);
+  return i >= 0 && i < MethodCount ? MethodNames[i] : "unknown";
+}
+
+bool MethodFromName(const std::string& name, Method& method)
+{
+  std::string lower;
+  for (char c : name)
+  {
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  if (lower == "cubicspline" || lower == "cubic-spline")
+  {
+    lower = "spline";
+  }
+  for (int i = 0; i < MethodCount; ++i)
+  {
+    if (lower == MethodNames[i])
+    {
+      method = static_cast<Method>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+Eigen::Vector3d BezierPoint(const Eigen::Vector3d& p0prev, const Eigen::Vector3d& p0,
+                            const Eigen::Vector3d& p3, const Eigen::Vector3d& p3next, double alpha,
+                            double t)
+{
+  const Vec3 p1 = p0 + alpha * (p0 - p0prev);
+  const Vec3 p2 = p3 + alpha * (p3 - p3next);
+  const double u = 1.0 - t;
+  return u * u * u * p0 + 3.0 * u * u * t * p1 + 3.0 * u * t * t * p2 + t * t * t * p3;
+}
+
+Eigen::Quaterniond Slerp(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q1, double t)
+{
+  Eigen::Quaterniond a = q0.normalized(), b = q1.normalized();
+  double d = a.dot(b);
+  if (d < 0.0)
+  {
+    b.coeffs() = -b.coeffs(); // shortest path
+    d = -d;
+  }
+  if (d > 1.0 - 1e-12)
+  {
+    Eigen::Quaterniond q;
+    q.coeffs() = (1.0 - t) * a.coeffs() + t * b.coeffs();
+    return q.normalized();
+  }
+  const double theta = std::acos(std::min(1.0, d));
+  const double st = std::sin(theta);
+  Eigen::Quaterniond q;
+  q.coeffs() =
+    (std::sin((1.0 - t) * theta) / st) * a.coeffs() + (std::sin(t * theta) / st) * b.coeffs();
+  return q;
+}
+
+Eigen::Quaterniond MinimalRotation(const Eigen::Vector3d& from, const Eigen::Vector3d& to)
+{
+  // Eigen's FromTwoVectors is the rotation about from x to by their angle: the smallest one.
+  return Eigen::Quaterniond::FromTwoVectors(from, to);
+}
+
+bool NotAKnotSpline(const std::vector<double>& x, const Eigen::MatrixXd& y,
+                    const std::vector<double>& xs, Eigen::MatrixXd& out)
+{
+  const auto n = static_cast<Eigen::Index>(x.size());
+  out.resize(static_cast<Eigen::Index>(xs.size()), y.cols());
+  if (n < 2 || y.rows() != n)
+  {
+    return false;
+  }
+  // Second derivatives M at the knots.
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, y.cols());
+  if (n >= 3)
+  {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, y.cols());
+    for (Eigen::Index i = 1; i + 1 < n; ++i)
+    {
+      const double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+      entries.emplace_back(i, i - 1, h0);
+      entries.emplace_back(i, i, 2.0 * (h0 + h1));
+      entries.emplace_back(i, i + 1, h1);
+      rhs.row(i) = 6.0 * ((y.row(i + 1) - y.row(i)) / h1 - (y.row(i) - y.row(i - 1)) / h0);
+    }
+    if (n == 3)
+    {
+      // Three knots: not-a-knot is the parabola through them (M constant).
+      entries.emplace_back(0, 0, 1.0);
+      entries.emplace_back(0, 1, -1.0);
+      entries.emplace_back(2, 2, 1.0);
+      entries.emplace_back(2, 1, -1.0);
+    }
+    else
+    {
+      // The third derivative is continuous at the second and the last-but-one knots.
+      const double h0 = x[1] - x[0], h1 = x[2] - x[1];
+      entries.emplace_back(0, 0, h1);
+      entries.emplace_back(0, 1, -(h0 + h1));
+      entries.emplace_back(0, 2, h0);
+      const double g0 = x[n - 2] - x[n - 3], g1 = x[n - 1] - x[n - 2];
+      entries.emplace_back(n - 1, n - 3, g1);
+      entries.emplace_back(n - 1, n - 2, -(g0 + g1));
+      entries.emplace_back(n - 1, n - 1, g0);
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(A);
+    if (lu.info() != Eigen::Success)
+    {
+      return false;
+    }
+    M = lu.solve(rhs);
+  }
+  for (std::size_t q = 0; q < xs.size(); ++q)
+  {
+    const double v = xs[q];
+    auto it = std::upper_bound(x.begin(), x.end(), v);
+    Eigen::Index i = std::max<Eigen::Index>(
+      0, std::min<Eigen::Index>(n - 2, static_cast<Eigen::Index>(it - x.begin()) - 1));
+    const double h = x[i + 1] - x[i];
+    const double A = (x[i + 1] - v) / h, B = 1.0 - A;
+    out.row(static_cast<Eigen::Index>(q)) = A * y.row(i) + B * y.row(i + 1) +
+      ((A * A * A - A) * M.row(i) + (B * B * B - B) * M.row(i + 1)) * (h * h / 6.0);
+  }
+  return true;
+}
+
+bool Pchip(const std::vector<double>& x, const Eigen::MatrixXd& y, const std::vector<double>& xs,
+           Eigen::MatrixXd& out)
+{
+  const auto n = static_cast<Eigen::Index>(x.size());
+  out.resize(static_cast<Eigen::Index>(xs.size()), y.cols());
+  if (n < 2 || y.rows() != n)
+  {
+    return false;
+  }
+  Eigen::VectorXd h(n - 1);
+  for (Eigen::Index i = 0; i + 1 < n; ++i)
+  {
+    h(i) = x[i + 1] - x[i];
+  }
+  Eigen::MatrixXd d(n, y.cols());
+  for (Eigen::Index c = 0; c < y.cols(); ++c)
+  {
+    Eigen::VectorXd delta(n - 1);
+    for (Eigen::Index i = 0; i + 1 < n; ++i)
+    {
+      delta(i) = (y(i + 1, c) - y(i, c)) / h(i);
+    }
+    if (n == 2)
+    {
+      d(0, c) = d(1, c) = delta(0);
+      continue;
+    }
+    for (Eigen::Index i = 1; i + 1 < n; ++i)
+    {
+      if (delta(i - 1) * delta(i) <= 0.0)
+      {
+        d(i, c) = 0.0;
+      }
+      else
+      {
+        const double w1 = 2.0 * h(i) + h(i - 1), w2 = h(i) + 2.0 * h(i - 1);
+        d(i, c) = (w1 + w2) / (w1 / delta(i - 1) + w2 / delta(i));
+      }
+    }
+    // SciPy's one-sided three-point end rule, kept shape-preserving.
+    auto end = [](double h0, double h1, double m0, double m1)
+    {
+      double v = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
+      if ((v > 0) != (m0 > 0) || m0 == 0.0)
+      {
+        v = 0.0;
+      }
+      else if ((m0 > 0) != (m1 > 0) && std::abs(v) > 3.0 * std::abs(m0))
+      {
+        v = 3.0 * m0;
+      }
+      return v;
+    };
+    d(0, c) = end(h(0), h(1), delta(0), delta(1));
+    d(n - 1, c) = end(h(n - 2), h(n - 3), delta(n - 2), delta(n - 3));
+  }
+  for (std::size_t q = 0; q < xs.size(); ++q)
+  {
+    const double v = xs[q];
+    auto it = std::upper_bound(x.begin(), x.end(), v);
+    Eigen::Index i = std::max<Eigen::Index>(
+      0, std::min<Eigen::Index>(n - 2, static_cast<Eigen::Index>(it - x.begin()) - 1));
+    const double hh = h(i), t = (v - x[i]) / hh;
+    const double t2 = t * t, t3 = t2 * t;
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2,
+                 h11 = t3 - t2;
+    out.row(static_cast<Eigen::Index>(q)) =
+      h00 * y.row(i) + h10 * hh * d.row(i) + h01 * y.row(i + 1) + h11 * hh * d.row(i + 1);
+  }
+  return true;
+}
+
+bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::string& error)
+{
+  result = Result();
+  const long long F = take.Frames;
+  const int J = take.Joints;
+  if (F < 0 || J < 0 || (F * J > 0 && (!take.Positions || !take.Valid)))
+  {
+    error = "the take's positions or Valid flags are missing";
+    return false;
+  }
+  if (!take.Parents.empty() && static_cast<int>(take.Parents.size()) != J)
+  {
+    error = "the take has " + std::to_string(take.Parents.size()) + " parents for " +
+      std::to_string(J) + " joints";
+    return false;
+  }
+  const bool range = settings.RangeFirst >= 0;
+  if (range && (settings.RangeLast < settings.RangeFirst || settings.RangeLast >= F))
+  {
+    error = "the frame range " + std::to_string(settings.RangeFirst) + ".." +
+      std::to_string(settings.RangeLast) + " is not inside the take's " + std::to_string(F) +
+      " frames";
+    return false;
+  }
+  if (settings.Alpha == AlphaMode::Given && !std::isfinite(settings.AlphaValue))
+  {
+    error = "alpha must be a finite number";
+    return false;
+  }
+  // What the fill may build on: samples that are not missing, outside the range.
+  std::vector<std::uint8_t> known(static_cast<std::size_t>(F * J));
+  for (long long f = 0; f < F; ++f)
+  {
+    const bool inRange = range && f >= settings.RangeFirst && f <= settings.RangeLast;
+    for (int j = 0; j < J; ++j)
+    {
+      known[f * J + j] = !inRange && take.Valid[f * J + j] != Missing;
+    }
+  }
+  // The gaps: maximal runs of unknown samples per joint (in range mode, those meeting it).
+  for (int j = 0; j < J; ++j)
+  {
+    long long f = 0;
+    while (f < F)
+    {
+      if (known[f * J + j])
+      {
+        ++f;
+        continue;
+      }
+      const long long first = f;
+      while (f < F && !known[f * J + j])
+      {
+        ++f;
+      }
+      const long long last = f - 1;
+      if (range && (last < settings.RangeFirst || first > settings.RangeLast))
+      {
+        continue;
+      }
+      GapRecord g;
+      g.Joint = j;
+      g.First = first;
+      g.Last = last;
+      g.Used = settings.FillMethod;
+      result.Gaps.push_back(g);
+    }
+  }
+  Filler filler(take, known, settings);
+  if (settings.FillMethod == Method::Bezier && settings.Alpha == AlphaMode::Fit)
+  {
+    for (const auto& g : result.Gaps)
+    {
+      const long long L = g.Last - g.First + 1;
+      if (!filler.FittedAlpha.count(L))
+      {
+        filler.FittedAlpha[L] = filler.FitAlpha(L);
+      }
+    }
+  }
+  std::vector<std::uint8_t> filled(static_cast<std::size_t>(F * J), 0);
+  auto fillOne = [&](GapRecord& g)
+  {
+    const long long length = g.Last - g.First + 1;
+    if (g.First == 0 && g.Last == F - 1)
+    {
+      g.Note = "never measured";
+      return;
+    }
+    if (g.First == 0)
+    {
+      g.Note = "at the start of the take: nothing measured before it";
+      return;
+    }
+    if (g.Last == F - 1)
+    {
+      g.Note = "at the end of the take: nothing measured after it";
+      return;
+    }
+    if (settings.MaxGap > 0 && length > settings.MaxGap)
+    {
+      g.Note = "longer than the maximum gap of " + std::to_string(settings.MaxGap) + " frames";
+      return;
+    }
+    Eigen::Matrix3Xd out;
+    const Hidden none;
+    filler.Fill(settings.FillMethod, g.Joint, g.First, g.Last, none, out, g.Used, g.Note);
+    if (settings.FillMethod == Method::Bezier && settings.Alpha == AlphaMode::Fit &&
+        g.Used == Method::Bezier)
+    {
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, "alpha fit %.4g", filler.FittedAlpha[length]);
+      g.Note = buffer;
+    }
+    const long long s = g.First - 1, e = g.Last + 1;
+    for (long long k = g.First; k <= g.Last; ++k)
+    {
+      const long long idx = k * J + g.Joint;
+      Eigen::Map<Vec3>(take.Positions + 3 * idx) = out.col(k - g.First);
+      if (take.Orientations)
+      {
+        const Eigen::Quaterniond q0 = QuaternionFromWXYZ(take.Orientations + 4 * (s * J + g.Joint));
+        const Eigen::Quaterniond q1 = QuaternionFromWXYZ(take.Orientations + 4 * (e * J + g.Joint));
+        Eigen::Quaterniond q = Slerp(q0, q1, T01(k, s, e));
+        if (q.w() < 0.0)
+        {
+          q.coeffs() = -q.coeffs(); // the take's convention: w >= 0
+        }
+        QuaternionToWXYZ(q, take.Orientations + 4 * idx);
+      }
+      take.Valid[idx] = Filled;
+      filled[idx] = 1;
+    }
+    g.Filled = true;
+  };
+  ParallelRanges(result.Gaps.size(), settings.Threads,
+                 [&](int, std::size_t begin, std::size_t end)
+                 {
+                   for (std::size_t i = begin; i < end; ++i)
+                   {
+                     fillOne(result.Gaps[i]);
+                   }
+                 });
+  for (const auto& g : result.Gaps)
+  {
+    (g.Filled ? result.FilledSamples : result.SkippedSamples) += g.Last - g.First + 1;
+  }
+  if (take.Parents.empty() || result.FilledSamples == 0)
+  {
+    return true;
+  }
+  // Segment lengths: the median over frames where both ends are measured, restored from the
+  // roots outwards by moving each filled child along its parent->child direction.
+  const std::vector<int> order = RootFirstOrder(take.Parents);
+  auto position = [&](long long f, int j)
+  {
+    return Eigen::Map<Vec3>(take.Positions + 3 * (f * J + j));
+  };
+  std::vector<double> lengths(J, -1.0);
+  std::vector<char> childFilled(J, 0);
+  for (int j = 0; j < J; ++j)
+  {
+    for (long long f = 0; f < F && !childFilled[j]; ++f)
+    {
+      childFilled[j] = filled[f * J + j];
+    }
+  }
+  for (int c = 0; c < J; ++c)
+  {
+    const int p = take.Parents[c];
+    if (p < 0 || p >= J || !(childFilled[c] || childFilled[p]))
+    {
+      continue;
+    }
+    std::vector<double> d;
+    for (long long f = 0; f < F; ++f)
+    {
+      if (take.Valid[f * J + c] == Measured && take.Valid[f * J + p] == Measured &&
+          known[f * J + c] && known[f * J + p])
+      {
+        d.push_back((position(f, c) - position(f, p)).norm());
+      }
+    }
+    if (!d.empty())
+    {
+      std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+      lengths[c] = d[d.size() / 2];
+    }
+  }
+  if (settings.RestoreLengths)
+  {
+    for (int c : order)
+    {
+      const int p = take.Parents[c];
+      if (p < 0 || p >= J || lengths[c] < 0.0 || !childFilled[c])
+      {
+        continue;
+      }
+      for (long long f = 0; f < F; ++f)
+      {
+        if (!filled[f * J + c] || take.Valid[f * J + p] == Missing)
+        {
+          continue;
+        }
+        const Vec3 base = position(f, p);
+        const Vec3 d = position(f, c) - base;
+        const double norm = d.norm();
+        if (lengths[c] == 0.0)
+        {
+          position(f, c) = base;
+        }
+        else if (norm > 0.0)
+        {
+          position(f, c) = base + d * (lengths[c] / norm);
+        }
+      }
+    }
+  }
+  if (!settings.CorrectOrientations || !take.Orientations)
+  {
+    return true;
+  }
+  // Orientation correction: a joint whose bone (to its longest child) keeps one direction in
+  // the joint's own frame over the measured frames carries its sensor along that bone; turn
+  // its filled orientations onto the filled bone by the smallest rotation.
+  auto orientation = [&](long long f, int j)
+  {
+    return QuaternionFromWXYZ(take.Orientations + 4 * (f * J + j));
+  };
+  for (int p = 0; p < J; ++p)
+  {
+    if (!childFilled[p])
+    {
+      continue;
+    }
+    int bone = -1;
+    for (int c = 0; c < J; ++c)
+    {
+      if (take.Parents[c] == p && lengths[c] > 0.0 && (bone < 0 || lengths[c] > lengths[bone]))
+      {
+        bone = c;
+      }
+    }
+    if (bone < 0)
+    {
+      continue;
+    }
+    Vec3 sum = Vec3::Zero();
+    long long count = 0;
+    for (long long f = 0; f < F; ++f)
+    {
+      if (take.Valid[f * J + p] == Measured && take.Valid[f * J + bone] == Measured &&
+          known[f * J + p] && known[f * J + bone])
+      {
+        const Vec3 d = position(f, bone) - position(f, p);
+        if (d.norm() > 0.0)
+        {
+          sum += orientation(f, p).conjugate() * d.normalized();
+          ++count;
+        }
+      }
+    }
+    // Mean resultant length near 1: the axis is fixed in the joint's frame.
+    if (count == 0 || sum.norm() / static_cast<double>(count) < 0.999)
+    {
+      continue;
+    }
+    const Vec3 axis = sum.normalized();
+    for (long long f = 0; f < F; ++f)
+    {
+      if (!filled[f * J + p] || take.Valid[f * J + bone] == Missing)
+      {
+        continue;
+      }
+      const Vec3 d = position(f, bone) - position(f, p);
+      if (!(d.norm() > 0.0))
+      {
+        continue;
+      }
+      const Eigen::Quaterniond q = orientation(f, p);
+      Eigen::Quaterniond turned = MinimalRotation(q * axis, d.normalized()) * q;
+      turned.normalize();
+      if (turned.w() < 0.0)
+      {
+        turned.coeffs() = -turned.coeffs();
+      }
+      QuaternionToWXYZ(turned, take.Orientations + 4 * (f * J + p));
+    }
+  }
+  return true;
+}
+} // namespace interp
+} // namespace mocap

@@ -1,0 +1,181 @@
+#include "vtkMocapGapFill.h"
+
+#include "MocapGapFill.h"
+#include "MocapTakeArrays.h"
+#include "MocapTakeView.h"
+#include "vtkMocapTake.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+vtkStandardNewMacro(vtkMocapGapFill);
+
+vtkMocapGapFill::vtkMocapGapFill()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+void vtkMocapGapFill::SetFrameRange(vtkIdType first, vtkIdType last)
+{
+  if (this->FrameRange[0] != first || this->FrameRange[1] != last)
+  {
+    this->FrameRange[0] = first;
+    this->FrameRange[1] = last;
+    this->Modified();
+  }
+}
+
+vtkTable* vtkMocapGapFill::GetReport()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+int vtkMocapGapFill::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+int vtkMocapGapFill::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                 vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* report = vtkTable::GetData(outputVector, 1);
+  if (!input || !output || !report)
+  {
+    vtkErrorMacro("vtkMocapGapFill needs a take (vtkPolyData) on its input");
+    return 0;
+  }
+  const std::string problem = vtkMocapTake::Validate(input);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("the input is not a take: " << problem);
+    return 0;
+  }
+  // Shallow copy, then own copies of the arrays the fill writes (the input stays untouched).
+  output->ShallowCopy(input);
+  // Own copies of the arrays written (same types: the take's points are double).
+  vtkNew<vtkPoints> points;
+  vtkSmartPointer<vtkDataArray> coordinates =
+    vtk::TakeSmartPointer(input->GetPoints()->GetData()->NewInstance());
+  coordinates->DeepCopy(input->GetPoints()->GetData());
+  points->SetData(coordinates);
+  output->SetPoints(points);
+  vtkPointData* pd = output->GetPointData();
+  for (const char* name : { mocap::arrays::Valid, mocap::arrays::Orientation })
+  {
+    vtkDataArray* a = input->GetPointData()->GetArray(name);
+    if (a)
+    {
+      vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(a->NewInstance());
+      copy->DeepCopy(a);
+      pd->RemoveArray(name);
+      pd->AddArray(copy);
+    }
+  }
+  mocap::TakeView view;
+  std::string error;
+  if (!view.Bind(output, error))
+  {
+    vtkErrorMacro("the input is not a take: " << error);
+    return 0;
+  }
+  mocap::interp::TakeArrays take;
+  take.Frames = view.Frames();
+  take.Joints = view.Joints();
+  take.Positions = view.Positions().data();
+  take.Orientations = view.OrientationWXYZ();
+  take.Valid = view.Valid();
+  take.Parents = view.Parents();
+
+  mocap::interp::Settings settings;
+  settings.FillMethod = static_cast<mocap::interp::Method>(this->Method);
+  settings.Alpha = static_cast<mocap::interp::AlphaMode>(this->AlphaMode);
+  settings.AlphaValue = this->Alpha;
+  settings.MaxGap = this->MaxGap;
+  settings.RestoreLengths = this->RestoreSegmentLengths;
+  settings.CorrectOrientations = this->CorrectOrientations;
+  settings.RangeFirst = this->FrameRange[0];
+  settings.RangeLast = this->FrameRange[1];
+  settings.Seed = this->Seed;
+  mocap::interp::Result result;
+  if (!mocap::interp::FillGaps(take, settings, result, error))
+  {
+    vtkErrorMacro("cannot fill the take's gaps: " << error);
+    return 0;
+  }
+  points->Modified();
+
+  vtkNew<vtkStringArray> joint;
+  joint->SetName("Joint");
+  vtkNew<vtkIntArray> jointIndex;
+  jointIndex->SetName("JointIndex");
+  vtkNew<vtkIdTypeArray> first, last, frames;
+  first->SetName("First");
+  last->SetName("Last");
+  frames->SetName("Frames");
+  vtkNew<vtkStringArray> method;
+  method->SetName("Method");
+  vtkNew<vtkIntArray> filled;
+  filled->SetName("Filled");
+  vtkNew<vtkStringArray> note;
+  note->SetName("Note");
+  for (const auto& g : result.Gaps)
+  {
+    joint->InsertNextValue(view.JointNames()[g.Joint]);
+    jointIndex->InsertNextValue(g.Joint);
+    first->InsertNextValue(static_cast<vtkIdType>(g.First));
+    last->InsertNextValue(static_cast<vtkIdType>(g.Last));
+    frames->InsertNextValue(static_cast<vtkIdType>(g.Last - g.First + 1));
+    method->InsertNextValue(g.Filled ? mocap::interp::MethodName(g.Used) : "");
+    filled->InsertNextValue(g.Filled ? 1 : 0);
+    note->InsertNextValue(g.Note);
+  }
+  report->Initialize();
+  report->AddColumn(joint);
+  report->AddColumn(jointIndex);
+  report->AddColumn(first);
+  report->AddColumn(last);
+  report->AddColumn(frames);
+  report->AddColumn(method);
+  report->AddColumn(filled);
+  report->AddColumn(note);
+  vtkMocapTake::SetFieldDouble(output->GetFieldData(), "FilledSamples",
+                               static_cast<double>(result.FilledSamples));
+  vtkMocapTake::SetFieldDouble(output->GetFieldData(), "SkippedSamples",
+                               static_cast<double>(result.SkippedSamples));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMocapGapFill::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent
+     << "Method: " << mocap::interp::MethodName(static_cast<mocap::interp::Method>(this->Method))
+     << "\n";
+  os << indent << "AlphaMode: " << this->AlphaMode << "\n";
+  os << indent << "Alpha: " << this->Alpha << "\n";
+  os << indent << "MaxGap: " << this->MaxGap << "\n";
+  os << indent << "RestoreSegmentLengths: " << this->RestoreSegmentLengths << "\n";
+  os << indent << "CorrectOrientations: " << this->CorrectOrientations << "\n";
+  os << indent << "FrameRange: " << this->FrameRange[0] << " " << this->FrameRange[1] << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

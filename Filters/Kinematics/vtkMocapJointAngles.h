@@ -1,0 +1,55 @@
+/**
+ * @class   vtkMocapJointAngles
+ * @brief   Flexion, ab-adduction and axial rotation of hips, knees, ankles, shoulders, elbows.
+ *
+ * What goes in: a take. A skeleton with orientations (BVH) gives its segment frames through
+ * its joints' orientations (the body map of Filters/Body finds which joint is which); a
+ * Plug-in-Gait-style lower-body marker take gives pelvis, thigh, shank and foot frames from its
+ * markers. What comes out: a vtkTable, one row per frame: `frame`, `time`, then
+ * `<Joint>.flexion`, `<Joint>.abduction`, `<Joint>.rotation` in degrees for LeftHip, RightHip,
+ * LeftKnee, RightKnee, LeftAnkle, RightAnkle, LeftShoulder, RightShoulder, LeftElbow,
+ * RightElbow (flexion, abduction and internal rotation positive; ankle flexion is
+ * dorsiflexion); NaN where a joint cannot be computed. The angles follow the ISB joint
+ * coordinate systems (Wu et al. 2002, 2005; Grood & Suntay 1983): Cardan sequence Z-X-Y of the
+ * distal segment in the proximal one (Documentation/JointAngles.md).
+ *
+ * Settings: Source Auto (0, the default: skeleton if the take has orientations and a body map
+ * fits, else markers), Skeleton (1), Markers (2).
+ */
+#ifndef vtkMocapJointAngles_h
+#define vtkMocapJointAngles_h
+
+#include "MocapVTKFiltersKinematicsModule.h" // for export macro
+#include "vtkTableAlgorithm.h"
+
+class MOCAPVTKFILTERSKINEMATICS_EXPORT vtkMocapJointAngles : public vtkTableAlgorithm
+{
+public:
+  static vtkMocapJointAngles* New();
+  vtkTypeMacro(vtkMocapJointAngles, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SourceType
+  {
+    Auto = 0,
+    Skeleton,
+    Markers
+  };
+  vtkSetClampMacro(Source, int, Auto, Markers);
+  vtkGetMacro(Source, int);
+
+protected:
+  vtkMocapJointAngles() = default;
+  ~vtkMocapJointAngles() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Source = Auto;
+
+private:
+  vtkMocapJointAngles(const vtkMocapJointAngles&) = delete;
+  void operator=(const vtkMocapJointAngles&) = delete;
+};
+
+#endif

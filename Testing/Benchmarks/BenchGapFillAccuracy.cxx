@@ -1,0 +1,319 @@
+// The gap-fill accuracy benchmark (Documentation/Interpolation.md has the table and the
+// command): on real takes, hide gaps of 5, 10, 20, 40 and 80 frames at seeded random places
+// where the data is measured, fill them with every method, and report per take, gap length and
+// method the position RMSE against the hidden truth (mm), the worst segment-length error after
+// restoration (relative, for takes with a hierarchy) and the orientation error of the filled
+// joints (degrees, for takes with orientations).
+//
+//   BenchGapFillAccuracy [--gaps N] [--seed S] FILE[:MM_PER_UNIT] ...
+//
+// Gaps are hidden in batches that share no frame, so each gap's neighbours are measured, and
+// each gap has two measured frames of context on both sides (the paper's Bezier needs them).
+#include "MocapGapFill.h"
+#include "MocapTakeIO.h"
+#include "MocapTakeView.h"
+#include "vtkMocapTake.h"
+
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+using mocap::interp::AlphaMode;
+using mocap::interp::Method;
+
+struct Variant
+{
+  const char* Name;
+  Method FillMethod;
+  AlphaMode Alpha;
+  double AlphaValue;
+};
+
+const Variant Variants[] = {
+  { "bezier a=5", Method::Bezier, AlphaMode::Given, 5.0 },
+  { "bezier a=10", Method::Bezier, AlphaMode::Given, 10.0 },
+  { "bezier a=auto", Method::Bezier, AlphaMode::Auto, 0.0 },
+  { "bezier a=fit", Method::Bezier, AlphaMode::Fit, 0.0 },
+  { "linear", Method::Linear, AlphaMode::Auto, 0.0 },
+  { "spline", Method::CubicSpline, AlphaMode::Auto, 0.0 },
+  { "pchip", Method::Pchip, AlphaMode::Auto, 0.0 },
+  { "rigid", Method::Rigid, AlphaMode::Auto, 0.0 },
+  { "pca", Method::Pca, AlphaMode::Auto, 0.0 },
+  { "auto", Method::Auto, AlphaMode::Auto, 0.0 },
+};
+constexpr int VariantCount = sizeof(Variants) / sizeof(Variants[0]);
+const int Lengths[] = { 5, 10, 20, 40, 80 };
+
+struct Gap
+{
+  int Joint;
+  long long First, Last;
+};
+
+struct Score
+{
+  double SquaredError = 0.0;
+  long long Samples = 0;
+  double WorstLength = 0.0;
+  double AngleSum = 0.0;
+  long long Angles = 0;
+};
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int gapsPerLength = 60;
+  unsigned seed = 2026;
+  std::vector<std::pair<std::string, double>> files;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--gaps" && i + 1 < argc)
+    {
+      gapsPerLength = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (a == "--seed" && i + 1 < argc)
+    {
+      seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
+    }
+    else
+    {
+      // FILE or FILE:MM_PER_UNIT (BVH records no unit).
+      const auto colon = a.rfind(':');
+      double scale = 0.0;
+      std::string path = a;
+      if (colon != std::string::npos && colon + 1 < a.size() &&
+          std::isdigit(static_cast<unsigned char>(a[colon + 1])))
+      {
+        scale = std::atof(a.c_str() + colon + 1);
+        path = a.substr(0, colon);
+      }
+      files.emplace_back(path, scale);
+    }
+  }
+  if (files.empty())
+  {
+    std::cerr << "usage: BenchGapFillAccuracy [--gaps N] [--seed S] FILE[:MM_PER_UNIT]...\n";
+    return 2;
+  }
+  std::printf("| take | gap | method | RMSE mm | / spline | worst length error | "
+              "orientation error deg |\n|---|---|---|---|---|---|---|\n");
+  int failures = 0;
+  for (const auto& file : files)
+  {
+    mocap::app::LoadedTake loaded;
+    std::string error;
+    mocap::app::ReadOptions options;
+    if (!mocap::app::ReadTake(file.first, options, loaded, error))
+    {
+      std::cerr << error << "\n";
+      return 1;
+    }
+    vtkPolyData* take = loaded.Take;
+    double mmPerUnit = file.second;
+    if (mmPerUnit <= 0.0)
+    {
+      mmPerUnit = vtkMocapTake::MillimetresPerUnit(vtkMocapTake::GetUnits(take));
+    }
+    if (mmPerUnit <= 0.0)
+    {
+      std::cerr << file.first << ": unknown length unit; give FILE:MM_PER_UNIT\n";
+      return 1;
+    }
+    mocap::TakeView view;
+    if (!view.Bind(take, error))
+    {
+      std::cerr << file.first << ": " << error << "\n";
+      return 1;
+    }
+    const long long F = view.Frames();
+    const int J = view.Joints();
+    const std::vector<std::uint8_t> valid(view.Valid(), view.Valid() + view.Samples());
+    const std::vector<double> positions(view.Positions().data(),
+                                        view.Positions().data() + 3 * view.Samples());
+    std::vector<double> orientations;
+    if (view.HasOrientation())
+    {
+      orientations.assign(view.OrientationWXYZ(), view.OrientationWXYZ() + 4 * view.Samples());
+    }
+    bool hierarchy = false;
+    for (int p : view.Parents())
+    {
+      hierarchy = hierarchy || p >= 0;
+    }
+    // Segment lengths as the filler measures them (median over measured frames).
+    std::vector<double> lengths(J, -1.0);
+    for (int c = 0; c < J && hierarchy; ++c)
+    {
+      const int p = view.Parents()[c];
+      if (p < 0)
+      {
+        continue;
+      }
+      std::vector<double> d;
+      for (long long f = 0; f < F; ++f)
+      {
+        if (valid[f * J + c] == 1 && valid[f * J + p] == 1)
+        {
+          d.push_back((view.Position(f, c) - view.Position(f, p)).norm());
+        }
+      }
+      if (!d.empty())
+      {
+        std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+        lengths[c] = d[d.size() / 2];
+      }
+    }
+    const std::string name = file.first.substr(file.first.find_last_of('/') + 1);
+    for (int L : Lengths)
+    {
+      if (F < 3 * L + 10)
+      {
+        continue;
+      }
+      // Batches of gaps that share no frame; each gap's joint measured from First-2 to Last+2.
+      std::mt19937_64 rng(seed * 131ULL + static_cast<unsigned long long>(L));
+      std::uniform_int_distribution<long long> pickFrame(2, F - L - 3);
+      std::uniform_int_distribution<int> pickJoint(0, J - 1);
+      std::vector<std::vector<Gap>> batches;
+      int total = 0;
+      std::vector<Gap> batch;
+      std::vector<char> busy(F, 0);
+      for (int attempt = 0; attempt < 200 * gapsPerLength && total < gapsPerLength; ++attempt)
+      {
+        const int j = pickJoint(rng);
+        const long long a = pickFrame(rng), b = a + L - 1;
+        bool ok = true;
+        for (long long f = a - 2; f <= b + 2 && ok; ++f)
+        {
+          ok = valid[f * J + j] == 1 && !busy[f];
+        }
+        if (!ok)
+        {
+          if (attempt % 50 == 49 && !batch.empty())
+          {
+            batches.push_back(batch); // the take is full: start a new batch
+            batch.clear();
+            std::fill(busy.begin(), busy.end(), 0);
+          }
+          continue;
+        }
+        for (long long f = std::max<long long>(0, a - 4); f <= std::min(F - 1, b + 4); ++f)
+        {
+          busy[f] = 1;
+        }
+        batch.push_back({ j, a, b });
+        ++total;
+      }
+      if (!batch.empty())
+      {
+        batches.push_back(batch);
+      }
+      if (total == 0)
+      {
+        continue;
+      }
+      Score scores[VariantCount];
+      for (int v = 0; v < VariantCount; ++v)
+      {
+        for (const auto& gaps : batches)
+        {
+          std::vector<double> p = positions;
+          std::vector<double> q = orientations;
+          std::vector<std::uint8_t> ok = valid;
+          for (const auto& g : gaps)
+          {
+            for (long long f = g.First; f <= g.Last; ++f)
+            {
+              ok[f * J + g.Joint] = 0;
+            }
+          }
+          mocap::interp::TakeArrays arrays;
+          arrays.Frames = F;
+          arrays.Joints = J;
+          arrays.Positions = p.data();
+          arrays.Orientations = q.empty() ? nullptr : q.data();
+          arrays.Valid = ok.data();
+          arrays.Parents = view.Parents();
+          mocap::interp::Settings s;
+          s.FillMethod = Variants[v].FillMethod;
+          s.Alpha = Variants[v].Alpha;
+          s.AlphaValue = Variants[v].AlphaValue;
+          s.Seed = seed;
+          mocap::interp::Result r;
+          if (!mocap::interp::FillGaps(arrays, s, r, error))
+          {
+            std::cerr << name << ": " << error << "\n";
+            return 1;
+          }
+          Score& sc = scores[v];
+          for (const auto& g : gaps)
+          {
+            for (long long f = g.First; f <= g.Last; ++f)
+            {
+              const long long i = f * J + g.Joint;
+              if (ok[i] != 2)
+              {
+                ++failures;
+                std::cerr << name << ": " << Variants[v].Name << " left a hidden sample\n";
+                continue;
+              }
+              for (int d = 0; d < 3; ++d)
+              {
+                const double e = (p[3 * i + d] - positions[3 * i + d]) * mmPerUnit;
+                sc.SquaredError += e * e;
+              }
+              ++sc.Samples;
+              const int par = view.Parents()[g.Joint];
+              if (hierarchy && par >= 0 && lengths[g.Joint] > 0.0)
+              {
+                const long long ip = f * J + par;
+                const double l = std::sqrt(std::pow(p[3 * i] - p[3 * ip], 2) +
+                                           std::pow(p[3 * i + 1] - p[3 * ip + 1], 2) +
+                                           std::pow(p[3 * i + 2] - p[3 * ip + 2], 2));
+                sc.WorstLength =
+                  std::max(sc.WorstLength, std::abs(l - lengths[g.Joint]) / lengths[g.Joint]);
+              }
+              if (!q.empty())
+              {
+                const Eigen::Quaterniond a = mocap::QuaternionFromWXYZ(q.data() + 4 * i);
+                const Eigen::Quaterniond b = mocap::QuaternionFromWXYZ(orientations.data() + 4 * i);
+                sc.AngleSum += a.angularDistance(b) * 180.0 / 3.14159265358979323846;
+                ++sc.Angles;
+              }
+            }
+          }
+        }
+      }
+      const double splineRmse =
+        std::sqrt(scores[5].SquaredError / std::max<long long>(1, scores[5].Samples));
+      for (int v = 0; v < VariantCount; ++v)
+      {
+        const Score& sc = scores[v];
+        const double rmse = std::sqrt(sc.SquaredError / std::max<long long>(1, sc.Samples));
+        char length[32] = "-", angle[32] = "-";
+        if (hierarchy)
+        {
+          std::snprintf(length, sizeof length, "%.1e", sc.WorstLength);
+        }
+        if (sc.Angles)
+        {
+          std::snprintf(angle, sizeof angle, "%.2f", sc.AngleSum / sc.Angles);
+        }
+        std::printf("| %s | %d (%d gaps) | %s | %.3f | %.3f | %s | %s |\n", name.c_str(), L, total,
+                    Variants[v].Name, rmse, rmse / splineRmse, length, angle);
+      }
+      std::fflush(stdout);
+    }
+  }
+  return failures ? 1 : 0;
+}
