@@ -52,44 +52,17 @@ int vtkMocapGapFill::FillOutputPortInformation(int port, vtkInformation* info)
   return this->Superclass::FillOutputPortInformation(port, info);
 }
 
-int vtkMocapGapFill::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-                                 vtkInformationVector* outputVector)
+int vtkMocapGapFill::RequestTake(vtkPolyData* input, const mocap::TakeView&, vtkPolyData* output,
+                                 vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* report = vtkTable::GetData(outputVector, 1);
-  if (!input || !output || !report)
+  if (!report)
   {
-    vtkErrorMacro("vtkMocapGapFill needs a take (vtkPolyData) on its input");
+    vtkErrorMacro("vtkMocapGapFill has no report table on its output port 1");
     return 0;
   }
-  const std::string problem = vtkMocapTake::Validate(input);
-  if (!problem.empty())
-  {
-    vtkErrorMacro("the input is not a take: " << problem);
-    return 0;
-  }
-  // Shallow copy, then own copies of the arrays the fill writes (the input stays untouched).
-  output->ShallowCopy(input);
-  // Own copies of the arrays written (same types: the take's points are double).
-  vtkNew<vtkPoints> points;
-  vtkSmartPointer<vtkDataArray> coordinates =
-    vtk::TakeSmartPointer(input->GetPoints()->GetData()->NewInstance());
-  coordinates->DeepCopy(input->GetPoints()->GetData());
-  points->SetData(coordinates);
-  output->SetPoints(points);
-  vtkPointData* pd = output->GetPointData();
-  for (const char* name : { mocap::arrays::Valid, mocap::arrays::Orientation })
-  {
-    vtkDataArray* a = input->GetPointData()->GetArray(name);
-    if (a)
-    {
-      vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(a->NewInstance());
-      copy->DeepCopy(a);
-      pd->RemoveArray(name);
-      pd->AddArray(copy);
-    }
-  }
+  // Own copies of the points, Valid and Orientation that the fill writes.
+  vtkMocapTakeFilter::CopyForWriting(input, output);
   mocap::TakeView view;
   std::string error;
   if (!view.Bind(output, error))
@@ -121,7 +94,7 @@ int vtkMocapGapFill::RequestData(vtkInformation*, vtkInformationVector** inputVe
     vtkErrorMacro("cannot fill the take's gaps: " << error);
     return 0;
   }
-  points->Modified();
+  output->GetPoints()->Modified();
 
   vtkNew<vtkStringArray> joint;
   joint->SetName("Joint");

@@ -28,15 +28,15 @@
 #define vtkMocapGapFill_h
 
 #include "MocapVTKFiltersInterpolationModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeFilter.h"
 
 class vtkTable;
 
-class MOCAPVTKFILTERSINTERPOLATION_EXPORT vtkMocapGapFill : public vtkPolyDataAlgorithm
+class MOCAPVTKFILTERSINTERPOLATION_EXPORT vtkMocapGapFill : public vtkMocapTakeFilter
 {
 public:
   static vtkMocapGapFill* New();
-  vtkTypeMacro(vtkMocapGapFill, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapGapFill, vtkMocapTakeFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum MethodType
@@ -92,7 +92,8 @@ protected:
   ~vtkMocapGapFill() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestTake(vtkPolyData* input, const mocap::TakeView& view, vtkPolyData* output,
+                  vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
   int Method = Auto;
   int AlphaMode = AlphaAuto;

@@ -44,17 +44,16 @@ int vtkMocapJointLimits::FillOutputPortInformation(int port, vtkInformation* inf
   return this->Superclass::FillOutputPortInformation(port, info);
 }
 
-int vtkMocapJointLimits::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+int vtkMocapJointLimits::RequestTake(vtkPolyData* input, const mocap::TakeView&,
+                                     vtkPolyData* output, vtkInformationVector**,
                                      vtkInformationVector* outputVector)
 {
   namespace k = mocap::kinematics;
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* report = vtkTable::GetData(outputVector, 1);
-  std::string error = input ? vtkMocapTake::Validate(input) : "no input";
-  if (!output || !report || !error.empty())
+  std::string error;
+  if (!report)
   {
-    vtkErrorMacro("the input is not a take: " << error);
+    vtkErrorMacro("vtkMocapJointLimits has no report table on its output port 1");
     return 0;
   }
   k::LimitTable table = k::DefaultLimits();
@@ -70,25 +69,7 @@ int vtkMocapJointLimits::RequestData(vtkInformation*, vtkInformationVector** inp
       return 0;
     }
   }
-  output->ShallowCopy(input);
-  // Own copies of the arrays written (same types: the take's points are double).
-  vtkNew<vtkPoints> points;
-  vtkSmartPointer<vtkDataArray> coordinates =
-    vtk::TakeSmartPointer(input->GetPoints()->GetData()->NewInstance());
-  coordinates->DeepCopy(input->GetPoints()->GetData());
-  points->SetData(coordinates);
-  output->SetPoints(points);
-  for (const char* name : { mocap::arrays::Valid, mocap::arrays::Orientation })
-  {
-    vtkDataArray* a = input->GetPointData()->GetArray(name);
-    if (a)
-    {
-      vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(a->NewInstance());
-      copy->DeepCopy(a);
-      output->GetPointData()->RemoveArray(name);
-      output->GetPointData()->AddArray(copy);
-    }
-  }
+  vtkMocapTakeFilter::CopyForWriting(input, output);
   mocap::TakeView view;
   if (!view.Bind(output, error) || !view.HasOrientation())
   {
@@ -135,7 +116,7 @@ int vtkMocapJointLimits::RequestData(vtkInformation*, vtkInformationVector** inp
   arrays.Parents = view.Parents();
   long long clampedSamples = 0;
   const std::vector<k::Clamp> clamps = k::ClampSkeleton(arrays, table, segments, clampedSamples);
-  points->Modified();
+  output->GetPoints()->Modified();
 
   vtkNew<vtkIdTypeArray> frame;
   frame->SetName("frame");

@@ -20,17 +20,17 @@
 #define vtkMocapJointLimits_h
 
 #include "MocapVTKFiltersKinematicsModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeFilter.h"
 
 #include <string> // for std::string
 
 class vtkTable;
 
-class MOCAPVTKFILTERSKINEMATICS_EXPORT vtkMocapJointLimits : public vtkPolyDataAlgorithm
+class MOCAPVTKFILTERSKINEMATICS_EXPORT vtkMocapJointLimits : public vtkMocapTakeFilter
 {
 public:
   static vtkMocapJointLimits* New();
-  vtkTypeMacro(vtkMocapJointLimits, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapJointLimits, vtkMocapTakeFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetStdStringFromCharMacro(LimitsFile);
@@ -44,7 +44,8 @@ protected:
   ~vtkMocapJointLimits() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestTake(vtkPolyData* input, const mocap::TakeView& view, vtkPolyData* output,
+                  vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
   std::string LimitsFile;
 
