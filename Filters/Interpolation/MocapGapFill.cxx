@@ -29,7 +29,10 @@ using Vec3 = Eigen::Vector3d;
 // value: the windowed spline equals the spline through all measured samples to rounding.
 constexpr int SplineKnotsPerSide = 40;
 // Hidden-stretch trials per gap for Method::Auto.
-constexpr int AutoTrials = 4;
+constexpr int AutoTrials = 6;
+// Above 10 frames the spline must beat the others on the trials by this factor: a handful of
+// trials is noisy, and over the benchmark's takes PCA or rigid win at 20 frames and beyond.
+constexpr double AutoSplineHandicap = 1.25;
 // Gaps up to this many frames are left to the spline by Auto without trials (the benchmark
 // shows every method within a few per cent of it there).
 constexpr long long AutoShortGap = 4;
@@ -554,11 +557,15 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   int trials = 0;
   if (F >= length + 6)
   {
+    // Half the trials near the gap (the motion there is most like the gap's), half anywhere.
     std::uniform_int_distribution<long long> pick(2, F - length - 3);
+    const long long window = std::max<long long>(250, 10 * length);
+    std::uniform_int_distribution<long long> near(
+      std::max<long long>(2, first - window), std::min<long long>(F - length - 3, last + window));
     const Hidden none;
-    for (int attempt = 0; attempt < 60 && trials < AutoTrials; ++attempt)
+    for (int attempt = 0; attempt < 120 && trials < AutoTrials; ++attempt)
     {
-      const long long a = pick(rng), b = a + length - 1;
+      const long long a = attempt % 2 == 0 ? near(rng) : pick(rng), b = a + length - 1;
       if (b >= first - 2 && a <= last + 2)
       {
         continue; // must not overlap the gap or its context
@@ -599,6 +606,10 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
       return Method::Pca;
     }
     return Method::CubicSpline;
+  }
+  if (length > 10)
+  {
+    sse[0] *= AutoSplineHandicap;
   }
   int best = 0;
   for (int c = 1; c < 3; ++c)

@@ -384,10 +384,10 @@ TEST(vtkMocapGapFill, RealBVHTakeHiddenGap)
   // 1/0.45 inch = 56.4 mm).
   const double spline =
     HideAndFill(read.Take, "LeftHand", 1000, 1019, vtkMocapGapFill::CubicSpline, filter);
-  EXPECT_LT(spline, 1.0);
+  EXPECT_LT(spline, 0.1); // 5.6 mm
   const double autoFill =
     HideAndFill(read.Take, "LeftHand", 1000, 1019, vtkMocapGapFill::Auto, filter);
-  EXPECT_LT(autoFill, 1.0);
+  EXPECT_LT(autoFill, 0.1);
   std::cout << "01_01 LeftHand, 20 frames hidden: RMSE spline " << spline << ", auto " << autoFill
             << " (file units)\n";
   vtkTable* report = filter->GetReport();
@@ -421,6 +421,6 @@ TEST(vtkMocapGapFill, RealMarkerTakeHiddenGap)
   const double autoFill = HideAndFill(read.Take, "RTH1", 600, 639, vtkMocapGapFill::Auto, filter);
   std::cout << "walking2 RTH1, 40 frames hidden: RMSE spline " << spline << " mm, auto " << autoFill
             << " mm\n";
-  EXPECT_LT(spline, 20.0);
-  EXPECT_LT(autoFill, 5.0);
+  EXPECT_LT(spline, 4.0);
+  EXPECT_LT(autoFill, 4.0);
 }
