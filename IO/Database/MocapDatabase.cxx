@@ -1,6 +1,7 @@
 #include "MocapDatabase.h"
 
 #include "MocapAtomicFile.h"
+#include "MocapHDF5File.h"
 #include "MocapMotionIndexKernels.h"
 #include "vtkMocapBodyMap.h"
 #include "vtkMocapHDF5Reader.h"
@@ -277,18 +278,55 @@ std::vector<std::pair<std::string, std::string>> Metadata(vtkPolyData* take)
   return out;
 }
 
+// A new series file (never an existing one), not fsynced: Commit syncs the file system once
+// before the catalog names it.
 bool WriteSeriesFile(const std::string& path, const std::vector<float>& series,
   std::size_t rows, std::string& error)
+{
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0)
+  {
+    error = path + ": cannot create (" + std::strerror(errno) + ")";
+    return false;
+  }
+  const std::uint64_t header[2] = { rows, rows ? series.size() / rows : 0 };
+  std::string bytes(SeriesMagic, 8);
+  bytes.append(reinterpret_cast<const char*>(header), sizeof(header));
+  bytes.append(reinterpret_cast<const char*>(series.data()), series.size() * sizeof(float));
+  std::size_t done = 0;
+  while (done < bytes.size())
+  {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      error = path + ": cannot write (" + std::strerror(errno) + ")";
+      ::close(fd);
+      ::unlink(path.c_str());
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0)
+  {
+    error = path + ": cannot write (" + std::strerror(errno) + ")";
+    ::unlink(path.c_str());
+    return false;
+  }
+  return true;
+}
+
+// Replace `path` by `text`, atomically (the catalog is only ever replaced this way).
+bool WriteText(const std::string& path, const std::string& text, std::string& error)
 {
   return mocap::WriteAtomically(
     path,
     [&](const std::string& temporary, std::string& err) {
       std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      const std::uint64_t header[2] = { rows, rows ? series.size() / rows : 0 };
-      out.write(SeriesMagic, 8);
-      out.write(reinterpret_cast<const char*>(header), sizeof(header));
-      out.write(reinterpret_cast<const char*>(series.data()),
-        static_cast<std::streamsize>(series.size() * sizeof(float)));
+      out << text;
       out.flush();
       if (!out)
       {
@@ -645,21 +683,9 @@ bool Database::Create(const std::string& path, std::string& error)
   json catalog = { { "format", CatalogFormat },
     { "version", std::to_string(CatalogMajor) + "." + std::to_string(CatalogMinor) },
     { "next_id", 1 }, { "takes", json::array() } };
-  const std::string text = catalog.dump(1) + "\n";
-  return mocap::WriteAtomically(
-    (fs::path(path) / CatalogFile).string(),
-    [&](const std::string& temporary, std::string& err) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out << text;
-      out.flush();
-      if (!out)
-      {
-        err = path + ": cannot write the catalog";
-        return false;
-      }
-      return true;
-    },
-    error);
+  const std::vector<std::uint8_t> bytes = json::to_msgpack(catalog);
+  return WriteText((fs::path(path) / CatalogFile).string(),
+    std::string(bytes.begin(), bytes.end()), error);
 }
 
 bool Database::Open(const std::string& path, std::string& error)
@@ -692,7 +718,7 @@ bool Database::ReadCatalog(std::string& error)
   json catalog;
   try
   {
-    catalog = json::parse(text);
+    catalog = json::from_msgpack(text);
   }
   catch (const json::exception& e)
   {
@@ -907,6 +933,13 @@ bool Database::Add(vtkPolyData* take, vtkTable* analog, const std::string& sourc
   writer->SetFileName(takeFile.c_str());
   writer->SetTakeName("take");
   {
+    // Durability comes from one syncfs before the catalog names the file (Commit).
+    struct DeferSync
+    {
+      bool Old = mocap::hdf5::GetSyncOnCommit();
+      DeferSync() { mocap::hdf5::SetSyncOnCommit(false); }
+      ~DeferSync() { mocap::hdf5::SetSyncOnCommit(this->Old); }
+    } defer;
     QuietErrors quiet(writer);
     writer->Write();
     if (!writer->GetLastError().empty() || !quiet.First().empty())
@@ -1008,23 +1041,23 @@ bool Database::Commit(std::string& error)
   json catalog = { { "format", CatalogFormat },
     { "version", std::to_string(CatalogMajor) + "." + std::to_string(CatalogMinor) },
     { "next_id", this->NextId }, { "takes", takes } };
-  const std::string text = catalog.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
+  const std::vector<std::uint8_t> bytes = json::to_msgpack(catalog);
+  const std::string text(bytes.begin(), bytes.end());
   const std::string path = (fs::path(this->Folder) / CatalogFile).string();
-  const bool ok = mocap::WriteAtomically(
-    path,
-    [&](const std::string& temporary, std::string& err) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out << text;
-      out.flush();
-      if (!out)
-      {
-        err = path + ": cannot write the catalog";
-        return false;
-      }
-      return true;
-    },
-    error);
-  if (!ok)
+  // The take and series files written since Lock() reach the disk before the catalog that
+  // names them: one syncfs instead of an fsync per file.
+  const int folder = ::open(this->Folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (folder < 0 || ::syncfs(folder) != 0)
+  {
+    error = this->Folder + ": cannot flush the new take files (" + std::strerror(errno) + ")";
+    if (folder >= 0)
+    {
+      ::close(folder);
+    }
+    return false;
+  }
+  ::close(folder);
+  if (!WriteText(path, text, error))
   {
     return false;
   }

@@ -1,5 +1,5 @@
 // The take database (Documentation/Database.md): a folder holding a catalog of takes with their
-// features (mocapdb.json), one immutable take file per take (takes/<id>.h5, the project's .h5
+// features (mocapdb.msgpack), one immutable take file per take (takes/<id>.h5, the project's .h5
 // format) and one resampled motion-index series per take (series/<id>.f32) for the similarity
 // search.
 //
@@ -30,7 +30,9 @@ namespace mocap
 {
 namespace db
 {
-constexpr const char* CatalogFile = "mocapdb.json";
+/// The catalog: the JSON document of Documentation/Database.md, stored as MessagePack
+/// (binary numbers: reading 1,000 records takes a fraction of parsing their text).
+constexpr const char* CatalogFile = "mocapdb.msgpack";
 constexpr const char* CatalogFormat = "mocapvtk-database";
 constexpr int CatalogMajor = 1;
 constexpr int CatalogMinor = 0;

@@ -170,3 +170,28 @@ bool vtkMocapDatabase::Extract(const char* name, vtkPolyData* take)
   }
   return this->Data->Extract(name, take, nullptr, this->LastError);
 }
+
+bool vtkMocapDatabase::AddTake(
+  vtkPolyData* take, const char* source, const char* format, const char* name)
+{
+  this->LastError.clear();
+  if (!take || !source || !this->Path || !*this->Path)
+  {
+    this->LastError = "AddTake needs a take, its source file and a Path";
+    return false;
+  }
+  if (!mocap::db::Database::Exists(this->Path) &&
+    !mocap::db::Database::Create(this->Path, this->LastError))
+  {
+    return false;
+  }
+  mocap::db::Database db;
+  std::string added, skipped;
+  const bool ok = db.Open(this->Path, this->LastError) && db.Lock(this->LastError) &&
+    db.Add(take, nullptr, source, format ? format : "", name ? name : "", "", added, skipped,
+      this->LastError) &&
+    db.Commit(this->LastError);
+  db.Unlock();
+  this->Data.reset();
+  return ok;
+}

@@ -15,6 +15,8 @@
  *   LastFrame, Distance (RMS degrees along the DTW path). Settings: NumberOfResults
  *   (default 10), Band (Sakoe-Chiba band as a fraction of the clip, default 0.1).
  * - Extract(name, take): the stored take, as it was read from its source.
+ * - AddTake(take, source, format, name): add a take read from file `source` (the database
+ *   folder is made when missing; name "" = the source's stem), under the writers' lock.
  */
 #ifndef vtkMocapDatabase_h
 #define vtkMocapDatabase_h
@@ -69,6 +71,7 @@ public:
   bool Query(const char* expression, vtkTable* result);
   bool Similar(vtkPolyData* clip, vtkIdType first, vtkIdType last, vtkTable* result);
   bool Extract(const char* name, vtkPolyData* take);
+  bool AddTake(vtkPolyData* take, const char* source, const char* format, const char* name);
 
   const char* GetLastError() { return this->LastError.c_str(); }
 

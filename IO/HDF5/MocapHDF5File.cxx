@@ -9,6 +9,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -1320,10 +1321,26 @@ bool AtomicFile::Create(const std::string& target, std::string& error)
   return true;
 }
 
+namespace
+{
+std::atomic<bool> SyncEachCommit{ true };
+}
+
+void SetSyncOnCommit(bool sync)
+{
+  SyncEachCommit = sync;
+}
+
+bool GetSyncOnCommit()
+{
+  return SyncEachCommit;
+}
+
 bool AtomicFile::Commit(std::string& error)
 {
+  const bool sync = SyncEachCommit;
   const int fd = ::open(this->Temporary.c_str(), O_RDONLY);
-  if (fd < 0 || ::fsync(fd) != 0)
+  if (fd < 0 || (sync && ::fsync(fd) != 0))
   {
     error =
       "cannot flush the temporary file " + Quote(this->Temporary) + ": " + std::strerror(errno);
@@ -1359,7 +1376,8 @@ bool AtomicFile::Commit(std::string& error)
   this->Committed = true;
   // Make the rename itself durable.
   std::filesystem::path folder = std::filesystem::path(this->Target).parent_path();
-  const int dir = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+  const int dir =
+    sync ? ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY) : -1;
   if (dir >= 0)
   {
     ::fsync(dir);

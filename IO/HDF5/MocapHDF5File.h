@@ -239,6 +239,14 @@ MOCAPVTKIOHDF5_EXPORT bool ListTakes(Id file, std::vector<std::string>& names, s
  * the target. Destroying an uncommitted AtomicFile removes the temporary file, so a failure at
  * any point leaves the target as it was.
  */
+/**
+ * Whether AtomicFile::Commit fsyncs the file and its folder (default true). A caller that
+ * writes many files and then makes them all durable at once (the take database: one syncfs
+ * before its catalog names them) turns it off around those writes; the rename stays atomic.
+ */
+MOCAPVTKIOHDF5_EXPORT void SetSyncOnCommit(bool sync);
+MOCAPVTKIOHDF5_EXPORT bool GetSyncOnCommit();
+
 class MOCAPVTKIOHDF5_EXPORT AtomicFile
 {
 public:

@@ -81,7 +81,7 @@ def main():
     seconds, r = timed([mocapdb, "add", db, takes, "--stats"])
     print("add: %.1f s (%.1f takes/s); %s" % (seconds, N / seconds, r.stderr.strip()))
 
-    expr = "duration > 5 and frame_rate >= 60 and RightKnee.max > 10"
+    expr = "duration > 5 and frame_rate >= 60 and RightKnee.max > 5"
     walls, selects, reads = [], [], []
     for _ in range(7):
         seconds, r = timed([mocapdb, "query", db, expr, "--json", "--stats"])
@@ -96,6 +96,8 @@ def main():
                                        1e3 * statistics.median(selects)))
 
     clip = os.path.join(takes, "take0007.bvh")
+    with open(clip) as f:
+        clip_rate = 1.0 / float(re.search(r"Frame Time: *([0-9.]+)", f.read()).group(1))
     fast, slow = [], []
     for _ in range(3):
         _, r = timed([mocapdb, "similar", db, clip, "--frames", "30:89", "--json", "--stats"])
@@ -110,6 +112,11 @@ def main():
               statistics.median(fast), statistics.median(slow),
               statistics.median(slow) / statistics.median(fast), pruned == brute,
               pruned[0]["name"], pruned[0]["first_frame"], pruned[0]["last_frame"]))
+    source = [i for i, m in enumerate(pruned) if m["name"] == "take0007"]
+    print("  clip at %.0f Hz; its source take0007 ranks %s (distance %s); the first's distance "
+          "%.3g (the 1,000 takes are cut from 2 recordings, so other takes hold the same motion)"
+          % (clip_rate, source[0] + 1 if source else "below 10",
+             "%.3g" % pruned[source[0]]["distance"] if source else "-", pruned[0]["distance"]))
     print("  " + fast_stats)
 
     reference = None

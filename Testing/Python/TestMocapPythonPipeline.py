@@ -32,7 +32,7 @@ class PythonPipeline(unittest.TestCase):
     def test_every_public_class_is_importable(self):
         # every vtkMocap*.h header of a module folder is a wrapped class
         names = []
-        for kit in ("Common", "IO", "Filters", "Rendering"):
+        for kit in ("Common", "IO", "Filters", "Parallel", "Rendering"):
             for folder, _, files in os.walk(os.path.join(SOURCE, kit)):
                 if "Testing" in folder:
                     continue

@@ -227,7 +227,7 @@ TEST(MocapDatabase, NotADatabase)
   std::string error;
   EXPECT_FALSE(db.Open(folder, error));
   EXPECT_NE(error.find("not a take database"), std::string::npos) << error;
-  std::ofstream(fs::path(folder) / "mocapdb.json") << "{ \"format\": 3";
+  std::ofstream(fs::path(folder) / mocap::db::CatalogFile) << "{ \"format\": 3";
   EXPECT_FALSE(db.Open(folder, error));
   EXPECT_NE(error.find("damaged"), std::string::npos) << error;
   EXPECT_FALSE(Database::Create(folder, error));
