@@ -27,12 +27,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <set>
 #include <sstream>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace fs = std::filesystem;
 using mocap::app::InputError;
@@ -183,6 +189,54 @@ bool LoadForBatch(const mocap::db::Database& db, const BatchSource& source,
   return mocap::app::ReadTake(source.File, options, loaded, error);
 }
 
+// The figure action: the mocap-figure program (beside this one) on the take's file, its
+// messages kept in `log` (the program owns rendering and its private X server).
+bool FigureOf(const std::string& input, const std::string& output, const std::string& log,
+  std::string& error)
+{
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const std::string program = (self.parent_path() / "mocap-figure").string();
+  if (ec || ::access(program.c_str(), X_OK) != 0)
+  {
+    error = "the figure action needs the mocap-figure program beside mocap-db (" + program + ")";
+    return false;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> args = { program, input, "-o", output, "--jobs", "1" };
+  std::vector<char*> argv;
+  for (std::string& a : args)
+  {
+    argv.push_back(&a[0]);
+  }
+  argv.push_back(nullptr);
+  pid_t child = 0;
+  const int started = posix_spawn(&child, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (started != 0 || ::waitpid(child, &status, 0) != child)
+  {
+    error = "cannot run " + program;
+    return false;
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    std::ifstream in(log);
+    std::string line, last;
+    while (std::getline(in, line))
+    {
+      last = line.empty() ? last : line;
+    }
+    error = last.empty() ? "mocap-figure failed" : last;
+    return false;
+  }
+  fs::remove(log, ec);
+  return true;
+}
+
 bool IndexPicture(vtkPolyData* take, const std::string& path, std::string& error)
 {
   vtkNew<vtkMocapMotionIndex> index;
@@ -289,7 +343,8 @@ int main(int argc, char** argv)
     "under mpirun -np N shares the takes out over the ranks");
   batch->add_option("SOURCE", dbPath, "a database folder, a folder of take files, or a file")
     ->required();
-  batch->add_option("ACTION", action, "index, features, convert:EXT (h5, c3d, trc, csv)")
+  batch->add_option("ACTION", action,
+         "index, features, figure (mocap-figure's PNG), convert:EXT (h5, c3d, trc, csv, bvh)")
     ->required();
   batch->add_option("OUTDIR", outdir, "where the outputs go")->required();
   batch->add_option("--threads", threads, "threads per process (default 1)")
@@ -612,10 +667,10 @@ int main(int argc, char** argv)
           throw UsageError("convert:" + extension + ": not a writable format");
         }
       }
-      else if (action != "index" && action != "features")
+      else if (action != "index" && action != "features" && action != "figure")
       {
-        throw UsageError("ACTION must be index, features or convert:EXT, not '" + action +
-          "' (fill and figure come with the gap-fill and figure libraries)");
+        throw UsageError("ACTION must be index, features, figure or convert:EXT, not '" +
+          action + "' (fill comes with the gap-fill library)");
       }
       mocap::db::Database db;
       std::vector<BatchSource> sources;
@@ -672,6 +727,30 @@ int main(int argc, char** argv)
       }
       runner->SetAction([&](int i, std::string& out, std::string& err) {
         const BatchSource& s = sources[static_cast<std::size_t>(i)];
+        if (kind == "figure")
+        {
+          out = mocap::batch::SafeFileName(s.Name) + ".png";
+          const std::string log =
+            (fs::path(outdir) / ".done" / (mocap::batch::SafeFileName(s.Name) + ".log")).string();
+          if (!s.Record)
+          {
+            return FigureOf(s.File, (fs::path(outdir) / out).string(), log, err);
+          }
+          // The figure is titled with its input's file name: give it the take's name (a hard
+          // link to the immutable take file, where the folders share a file system).
+          const std::string named =
+            (fs::path(outdir) / ".done" / (mocap::batch::SafeFileName(s.Name) + ".h5")).string();
+          std::error_code ec;
+          fs::remove(named, ec);
+          const bool linked = ::link(db.TakeFile(*s.Record).c_str(), named.c_str()) == 0;
+          const bool ok = FigureOf(linked ? named : db.TakeFile(*s.Record),
+            (fs::path(outdir) / out).string(), log, err);
+          if (linked)
+          {
+            fs::remove(named, ec);
+          }
+          return ok;
+        }
         mocap::app::LoadedTake loaded;
         if (!LoadForBatch(db, s, loaded, err))
         {

@@ -249,6 +249,18 @@ class Batch(unittest.TestCase):
                     self.assertIn("%d rank(s)" % ranks, m.stderr)
                     self.assertEqual(tree(out), reference)
 
+    def test_figures_are_made_by_mocap_figure(self):
+        if not os.path.exists(os.path.join(BIN, "mocap-figure")):
+            self.skipTest("mocap-figure is not built")
+        out = os.path.join(self.tmp, "figures")
+        r = self.batch("figure", out)
+        report = {e["name"]: e for e in json.load(open(os.path.join(out, "batch.json")))}
+        self.assertEqual(report["01_01"]["status"], "done", r.stderr)
+        with open(os.path.join(out, "01_01.png"), "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        self.assertFalse([n for n in os.listdir(os.path.join(out, ".done"))
+                          if n.endswith(".h5")])
+
     def test_a_second_run_resumes(self):
         out = os.path.join(self.tmp, "resume")
         first = self.batch("convert:trc", out)
