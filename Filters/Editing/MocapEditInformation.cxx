@@ -14,7 +14,7 @@ bool GetInputInfo(vtkInformationVector* input, TakeInfo& info)
   vtkInformation* i = input ? input->GetInformationObject(0) : nullptr;
   vtkIdType frames = 0;
   if (!i || !vtkMocapTake::GetTakeInformation(i, frames, info.Joints, info.Rate, info.Start) ||
-    !(info.Rate > 0))
+      !(info.Rate > 0))
   {
     return false;
   }
@@ -25,7 +25,8 @@ bool GetInputInfo(vtkInformationVector* input, TakeInfo& info)
 void SetOutputInfo(vtkInformationVector* output, const TakeInfo& info)
 {
   vtkMocapTake::SetTakeInformation(output->GetInformationObject(0),
-    static_cast<vtkIdType>(info.Frames), info.Joints, info.Rate, info.Start);
+                                   static_cast<vtkIdType>(info.Frames), info.Joints, info.Rate,
+                                   info.Start);
 }
 
 void ClearOutputInfo(vtkInformationVector* output)
@@ -34,7 +35,7 @@ void ClearOutputInfo(vtkInformationVector* output)
 }
 
 bool RangeOf(const TakeInfo& info, double begin, double end, bool seconds, FrameRange& range,
-  std::string& error)
+             std::string& error)
 {
   FramePosition a{ begin, seconds }, b{ end, seconds };
   if (end < 0)
@@ -50,7 +51,7 @@ bool RangeOf(const TakeInfo& info, double begin, double end, bool seconds, Frame
 }
 
 bool RangeOfTake(vtkPolyData* take, double begin, double end, bool seconds, FrameRange& range,
-  std::string& error)
+                 std::string& error)
 {
   TakeInfo info;
   info.Frames = vtkMocapTake::GetNumberOfFrames(take);
@@ -67,12 +68,12 @@ bool InsertionOf(const TakeInfo& info, double at, bool seconds, long long& frame
     frame = info.Frames;
     return true;
   }
-  return ResolveInsertion(FramePosition{ at, seconds }, info.Frames, info.Start, info.Rate,
-    frame, ignored);
+  return ResolveInsertion(FramePosition{ at, seconds }, info.Frames, info.Start, info.Rate, frame,
+                          ignored);
 }
 
-bool InsertionOfTake(
-  vtkPolyData* take, double at, bool seconds, long long& frame, std::string& error)
+bool InsertionOfTake(vtkPolyData* take, double at, bool seconds, long long& frame,
+                     std::string& error)
 {
   const long long frames = vtkMocapTake::GetNumberOfFrames(take);
   if (at < 0)
@@ -81,7 +82,7 @@ bool InsertionOfTake(
     return true;
   }
   return ResolveInsertion(FramePosition{ at, seconds }, frames, vtkMocapTake::GetStartTime(take),
-    vtkMocapTake::GetFrameRate(take), frame, error);
+                          vtkMocapTake::GetFrameRate(take), frame, error);
 }
 } // namespace edit
 } // namespace mocap

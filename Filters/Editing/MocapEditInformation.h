@@ -29,19 +29,19 @@ void ClearOutputInfo(vtkInformationVector* output);
 
 /// [begin, end) (end < 0: the take's end) as frames; false when it is not a range of the take.
 bool RangeOf(const TakeInfo& info, double begin, double end, bool seconds, FrameRange& range,
-  std::string& error);
+             std::string& error);
 inline bool RangeOf(const TakeInfo& info, double begin, double end, bool seconds, FrameRange& r)
 {
   std::string ignored;
   return RangeOf(info, begin, end, seconds, r, ignored);
 }
 bool RangeOfTake(vtkPolyData* take, double begin, double end, bool seconds, FrameRange& range,
-  std::string& error);
+                 std::string& error);
 
 /// An insertion point (negative: the end) as a frame 0..frames.
 bool InsertionOf(const TakeInfo& info, double at, bool seconds, long long& frame);
-bool InsertionOfTake(
-  vtkPolyData* take, double at, bool seconds, long long& frame, std::string& error);
+bool InsertionOfTake(vtkPolyData* take, double at, bool seconds, long long& frame,
+                     std::string& error);
 } // namespace edit
 } // namespace mocap
 

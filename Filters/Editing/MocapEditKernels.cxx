@@ -66,8 +66,8 @@ bool ParsePosition(const std::string& input, FramePosition& position, std::strin
   return true;
 }
 
-bool ParseRange(
-  const std::string& text, FramePosition& begin, FramePosition& end, std::string& error)
+bool ParseRange(const std::string& text, FramePosition& begin, FramePosition& end,
+                std::string& error)
 {
   const auto colon = text.find(':');
   if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
@@ -99,14 +99,14 @@ std::string PositionText(const FramePosition& p)
 }
 
 bool ResolveRange(const FramePosition& begin, const FramePosition& end, long long frames,
-  double startTime, double rate, FrameRange& range, std::string& error)
+                  double startTime, double rate, FrameRange& range, std::string& error)
 {
   const std::string text = PositionText(begin) + ":" + PositionText(end);
   range.Begin = ResolveFrame(begin, startTime, rate);
   range.End = ResolveFrame(end, startTime, rate);
-  const std::string extent = "the take's " + std::to_string(frames) + " frames (0:" +
-    std::to_string(frames) + ", " + Number(startTime) + "s:" +
-    Number(startTime + frames / rate) + "s)";
+  const std::string extent = "the take's " + std::to_string(frames) +
+    " frames (0:" + std::to_string(frames) + ", " + Number(startTime) +
+    "s:" + Number(startTime + frames / rate) + "s)";
   if (range.Begin < 0)
   {
     error = "range " + text + " starts before " + extent;
@@ -134,7 +134,7 @@ bool ResolveRange(const FramePosition& begin, const FramePosition& end, long lon
 }
 
 bool ResolveInsertion(const FramePosition& at, long long frames, double startTime, double rate,
-  long long& frame, std::string& error)
+                      long long& frame, std::string& error)
 {
   frame = ResolveFrame(at, startTime, rate);
   if (frame < 0 || frame > frames)
@@ -157,8 +157,8 @@ long long ResampledCount(long long frames, double fromRate, double toRate)
   return static_cast<long long>(std::floor(span + 1e-9)) + 1;
 }
 
-std::vector<SamplePlace> ResamplePlaces(
-  long long inCount, double fromRate, long long outCount, double toRate)
+std::vector<SamplePlace> ResamplePlaces(long long inCount, double fromRate, long long outCount,
+                                        double toRate)
 {
   std::vector<SamplePlace> places(static_cast<std::size_t>(std::max(0LL, outCount)));
   for (long long i = 0; i < outCount; ++i)
@@ -182,10 +182,13 @@ std::vector<SamplePlace> ResamplePlaces(
 }
 
 void ResampleCubic(const double* in, std::size_t width, long long inCount,
-  const std::vector<SamplePlace>& places, double* out, const std::uint8_t* valid,
-  std::size_t validStride, std::uint8_t* outValid)
+                   const std::vector<SamplePlace>& places, double* out, const std::uint8_t* valid,
+                   std::size_t validStride, std::uint8_t* outValid)
 {
-  auto ok = [&](long long k) { return !valid || valid[k * validStride] != 0; };
+  auto ok = [&](long long k)
+  {
+    return !valid || valid[k * validStride] != 0;
+  };
   for (std::size_t i = 0; i < places.size(); ++i)
   {
     const long long k = places[i].Index;
@@ -292,8 +295,8 @@ double Heading(const Eigen::Quaterniond& q, const Eigen::Vector3d& up)
   return std::atan2(y, x) + angleOffset;
 }
 
-HorizontalMove MatchRoot(const Eigen::Vector3d& from, double fromHeading,
-  const Eigen::Vector3d& to, double toHeading, const Eigen::Vector3d& up, bool turn)
+HorizontalMove MatchRoot(const Eigen::Vector3d& from, double fromHeading, const Eigen::Vector3d& to,
+                         double toHeading, const Eigen::Vector3d& up, bool turn)
 {
   HorizontalMove move;
   move.Pivot = from;
@@ -330,10 +333,10 @@ FrameRange SeamWindow(long long seam, long long half, long long frames)
 }
 
 void InterimLinearSeamBlend(double* positions, double* orientations, std::uint8_t* valid,
-  long long frames, int joints, const FrameRange& window)
+                            long long frames, int joints, const FrameRange& window)
 {
   if (window.Count() <= 0 || window.Begin < 1 || window.End >= frames + 0 ||
-    window.End > frames - 1)
+      window.End > frames - 1)
   {
     return;
   }
@@ -351,9 +354,9 @@ void InterimLinearSeamBlend(double* positions, double* orientations, std::uint8_
     if (orientations)
     {
       qa = Eigen::Quaterniond(orientations[4 * ia], orientations[4 * ia + 1],
-        orientations[4 * ia + 2], orientations[4 * ia + 3]);
+                              orientations[4 * ia + 2], orientations[4 * ia + 3]);
       qb = Eigen::Quaterniond(orientations[4 * ib], orientations[4 * ib + 1],
-        orientations[4 * ib + 2], orientations[4 * ib + 3]);
+                              orientations[4 * ib + 2], orientations[4 * ib + 3]);
     }
     for (long long f = window.Begin; f < window.End; ++f)
     {
@@ -380,8 +383,8 @@ void InterimLinearSeamBlend(double* positions, double* orientations, std::uint8_
   }
 }
 
-std::vector<double> FrameJumps(
-  const double* positions, const std::uint8_t* valid, long long frames, int joints)
+std::vector<double> FrameJumps(const double* positions, const std::uint8_t* valid, long long frames,
+                               int joints)
 {
   std::vector<double> jumps(static_cast<std::size_t>(std::max(0LL, frames)), 0.0);
   for (long long f = 1; f < frames; ++f)

@@ -107,12 +107,12 @@ bool Compatible(vtkAbstractArray* proto, vtkAbstractArray* src)
 {
   return src && src->GetNumberOfComponents() == proto->GetNumberOfComponents() &&
     (src->GetDataType() == proto->GetDataType() ||
-      (vtkDataArray::SafeDownCast(src) && vtkDataArray::SafeDownCast(proto)));
+     (vtkDataArray::SafeDownCast(src) && vtkDataArray::SafeDownCast(proto)));
 }
 
 // Copy tuples [srcFirst, srcFirst + n) of src to out at dstFirst.
 void CopyTuples(vtkAbstractArray* out, vtkIdType dstFirst, vtkIdType n, vtkIdType srcFirst,
-  vtkAbstractArray* src)
+                vtkAbstractArray* src)
 {
   if (n <= 0)
   {
@@ -154,8 +154,9 @@ vtkSmartPointer<vtkAbstractArray> NewLike(vtkAbstractArray* proto, vtkIdType tup
 // A new array: the frames of each piece in turn, `perFrame` tuples a frame. `sources[i]` is
 // piece i's array (null or incompatible: blank tuples, and `blank` set).
 vtkSmartPointer<vtkAbstractArray> SpliceArray(vtkAbstractArray* proto,
-  const std::vector<vtkAbstractArray*>& sources, const std::vector<Piece>& pieces,
-  long long perFrame, long long totalFrames, bool& blank)
+                                              const std::vector<vtkAbstractArray*>& sources,
+                                              const std::vector<Piece>& pieces, long long perFrame,
+                                              long long totalFrames, bool& blank)
 {
   auto out = NewLike(proto, static_cast<vtkIdType>(totalFrames * perFrame));
   vtkIdType dst = 0;
@@ -280,13 +281,22 @@ void UpdateC3DFrameCounts(vtkPolyData* take)
   {
     const bool isFloat = a->GetDataType() == VTK_FLOAT;
     SetParameterValues(fd, "C3D:POINT:FRAMES",
-      { isFloat ? static_cast<double>(frames) : Int16Word(static_cast<unsigned long long>(frames)) });
+                       { isFloat ? static_cast<double>(frames)
+                                 : Int16Word(static_cast<unsigned long long>(frames)) });
+  }
+  // Cortex and QTM also store the count as POINT:LONG_FRAMES, which readers prefer.
+  if (auto* a = vtkDataArray::SafeDownCast(fd->GetAbstractArray("C3D:POINT:LONG_FRAMES")))
+  {
+    const bool isFloat = a->GetDataType() == VTK_FLOAT;
+    SetParameterValues(fd, "C3D:POINT:LONG_FRAMES",
+                       { isFloat ? static_cast<double>(frames)
+                                 : Int16Word(static_cast<unsigned long long>(frames)) });
   }
   const double rate = vtkMocapTake::GetFrameRate(take);
-  const long long first =
-    std::max(1LL, std::llround(vtkMocapTake::GetStartTime(take) * rate) + 1);
+  const long long first = std::max(1LL, std::llround(vtkMocapTake::GetStartTime(take) * rate) + 1);
   const long long last = frames > 0 ? first + frames - 1 : first;
-  auto words = [](long long v) {
+  auto words = [](long long v)
+  {
     const auto u = static_cast<unsigned long long>(v);
     return std::vector<double>{ Int16Word(u), Int16Word(u >> 16) };
   };
@@ -392,7 +402,7 @@ struct OutputEvent
 
 // Move the events of every list with the pieces; note those of `destination` that were cut.
 void SpliceEvents(vtkFieldData* outFd, const Clip& destination, const std::vector<Piece>& pieces,
-  double outStart, double rate, EditReport& report)
+                  double outStart, double rate, EditReport& report)
 {
   std::vector<long long> outBegin;
   long long acc = 0;
@@ -467,14 +477,16 @@ void SpliceEvents(vtkFieldData* outFd, const Clip& destination, const std::vecto
         {
           ++count;
           dropped += std::string(count > 1 ? ", " : "") +
-            (labels && k < labels->GetNumberOfValues() ? labels->GetValue(k) : "event") +
+            (labels && k < labels->GetNumberOfValues() && !labels->GetValue(k).empty()
+               ? labels->GetValue(k)
+               : std::string("an unnamed event")) +
             " at " + Seconds(EventTime(fd, kind, k));
         }
       }
       if (count > 0)
       {
         report.Notes.push_back(std::to_string(count) + " event" + (count > 1 ? "s" : "") +
-          " dropped with the frames cut: " + dropped);
+                               " dropped with the frames cut: " + dropped);
       }
     }
 
@@ -512,7 +524,8 @@ void SpliceEvents(vtkFieldData* outFd, const Clip& destination, const std::vecto
       auto out = NewLike(proto, width * m);
       for (long long e = 0; e < m; ++e)
       {
-        vtkAbstractArray* src = kept[e].Source->Take->GetFieldData()->GetAbstractArray(name.c_str());
+        vtkAbstractArray* src =
+          kept[e].Source->Take->GetFieldData()->GetAbstractArray(name.c_str());
         const vtkIdType first = static_cast<vtkIdType>(kept[e].Index * width);
         if (Compatible(proto, src) && first + width <= src->GetNumberOfTuples())
         {
@@ -556,7 +569,7 @@ int RootJoint(const TakeView& v)
 }
 
 bool RootAt(const TakeView& v, int root, long long f, Eigen::Vector3d& p, double& heading,
-  bool& hasHeading, const Eigen::Vector3d& up)
+            bool& hasHeading, const Eigen::Vector3d& up)
 {
   hasHeading = false;
   if (root >= 0)
@@ -595,7 +608,7 @@ bool RootAt(const TakeView& v, int root, long long f, Eigen::Vector3d& p, double
 // (itself moved by `leader`): the follower's root at `ff` lands on the leader's root at `lf`
 // plus the follower's own horizontal step into `ff`, and its heading continues the leader's.
 bool Continue(const TakeView& lv, long long lf, const HorizontalMove& leader, const TakeView& fv,
-  long long ff, const Eigen::Vector3d& up, HorizontalMove& move)
+              long long ff, const Eigen::Vector3d& up, HorizontalMove& move)
 {
   const int lroot = RootJoint(lv), froot = RootJoint(fv);
   Eigen::Vector3d l, f, a, b;
@@ -663,7 +676,7 @@ void ApplyMoves(vtkPolyData* out, const std::vector<Piece>& pieces)
 // --- the splice -----------------------------------------------------------------------------
 
 bool Splice(const Clip& destination, const std::vector<Piece>& pieces, double outStart,
-  Clip& result, EditReport& report, std::string& error)
+            Clip& result, EditReport& report, std::string& error)
 {
   vtkPolyData* meta = destination.Take;
   const int J = vtkMocapTake::GetNumberOfJoints(meta);
@@ -718,7 +731,7 @@ bool Splice(const Clip& destination, const std::vector<Piece>& pieces, double ou
     if (blank)
     {
       report.Notes.push_back(std::string("point data '") + proto->GetName() +
-        "' is missing in a clip: blank there");
+                             "' is missing in a clip: blank there");
     }
     out->GetPointData()->AddArray(data);
   }
@@ -746,8 +759,8 @@ bool Splice(const Clip& destination, const std::vector<Piece>& pieces, double ou
       outFd->AddArray(SpliceArray(a, sources, pieces, 1, total, blank));
       if (blank)
       {
-        report.Notes.push_back("per-frame field data '" + name + "' is missing in a clip: " +
-          "blank there");
+        report.Notes.push_back("per-frame field data '" + name +
+                               "' is missing in a clip: " + "blank there");
       }
     }
     else
@@ -820,9 +833,8 @@ bool Splice(const Clip& destination, const std::vector<Piece>& pieces, double ou
       }
       if (AnalogPerFrame(*c) != S || c->Analog->GetNumberOfColumns() != proto->GetNumberOfColumns())
       {
-        error = "the analog channels differ: " +
-          std::to_string(proto->GetNumberOfColumns() - 1) + " channels at " +
-          std::to_string(S) + " samples a frame against " +
+        error = "the analog channels differ: " + std::to_string(proto->GetNumberOfColumns() - 1) +
+          " channels at " + std::to_string(S) + " samples a frame against " +
           std::to_string(c->Analog->GetNumberOfColumns() - 1) + " at " +
           std::to_string(AnalogPerFrame(*c));
         return false;
@@ -925,7 +937,11 @@ bool BlendSeams(Clip& out, const EditSettings& settings, EditReport& report, std
 bool IsPerFrameFieldArray(const std::string& name, long long tuples, long long frames)
 {
   static const std::set<std::string> perJoint = { mocap::arrays::JointNames,
-    mocap::arrays::JointParents, "BVH:Offsets", "BVH:Channels", "BVH:EndSite", HistoryArray };
+                                                  mocap::arrays::JointParents,
+                                                  "BVH:Offsets",
+                                                  "BVH:Channels",
+                                                  "BVH:EndSite",
+                                                  HistoryArray };
   return frames > 1 && tuples == frames && !perJoint.count(name) && !StartsWith(name, "Event") &&
     !StartsWith(name, "C3D:");
 }
@@ -942,7 +958,8 @@ std::string CompareSkeletons(vtkPolyData* a, vtkPolyData* b)
   {
     jb.push_back(vtkMocapTake::GetJointName(b, j));
   }
-  auto list = [](const std::vector<std::string>& names) {
+  auto list = [](const std::vector<std::string>& names)
+  {
     std::string s;
     const std::size_t shown = std::min<std::size_t>(names.size(), 8);
     for (std::size_t k = 0; k < shown; ++k)
@@ -973,8 +990,8 @@ std::string CompareSkeletons(vtkPolyData* a, vtkPolyData* b)
   }
   if (!onlyA.empty() || !onlyB.empty())
   {
-    std::string s = "the takes have different joints (" + std::to_string(na) + " and " +
-      std::to_string(nb) + ")";
+    std::string s =
+      "the takes have different joints (" + std::to_string(na) + " and " + std::to_string(nb) + ")";
     if (!onlyA.empty())
     {
       s += "; only in the destination: " + list(onlyA);
@@ -1047,13 +1064,13 @@ bool BlendSeam(vtkPolyData* take, const FrameRange& window, std::string& error)
     return false;
   }
   InterimLinearSeamBlend(v.Positions().data(), v.OrientationWXYZ(), v.Valid(), v.Frames(),
-    v.Joints(), window);
+                         v.Joints(), window);
   take->GetPoints()->Modified();
   return true;
 }
 
-bool ExtractFrames(
-  const Clip& in, const FrameRange& range, Clip& out, EditReport& report, std::string& error)
+bool ExtractFrames(const Clip& in, const FrameRange& range, Clip& out, EditReport& report,
+                   std::string& error)
 {
   TakeView v;
   if (!BindClip(in, v, "take", error))
@@ -1071,13 +1088,13 @@ bool ExtractFrames(
   {
     return false;
   }
-  AppendHistory(out.Take, "extract " + RangeText(range, v) + " of " +
-      std::to_string(v.Frames()) + " frames");
+  AppendHistory(out.Take,
+                "extract " + RangeText(range, v) + " of " + std::to_string(v.Frames()) + " frames");
   return true;
 }
 
-bool RemoveFrames(const Clip& in, const FrameRange& range, const EditSettings& settings,
-  Clip& out, EditReport& report, std::string& error)
+bool RemoveFrames(const Clip& in, const FrameRange& range, const EditSettings& settings, Clip& out,
+                  EditReport& report, std::string& error)
 {
   TakeView v;
   if (!BindClip(in, v, "take", error))
@@ -1125,15 +1142,16 @@ bool RemoveFrames(const Clip& in, const FrameRange& range, const EditSettings& s
   {
     return false;
   }
-  AppendHistory(out.Take, "remove " + RangeText(range, v) + " of " +
-      std::to_string(v.Frames()) + " frames; blend " + std::to_string(settings.BlendFrames) +
-      " frames each side of the seam" +
-      (aligned ? "; the frames after it moved to continue the root's path" : ""));
+  AppendHistory(out.Take,
+                "remove " + RangeText(range, v) + " of " + std::to_string(v.Frames()) +
+                  " frames; blend " + std::to_string(settings.BlendFrames) +
+                  " frames each side of the seam" +
+                  (aligned ? "; the frames after it moved to continue the root's path" : ""));
   return true;
 }
 
 bool InsertTake(const Clip& destination, const Clip& clipIn, long long at,
-  const EditSettings& settings, Clip& out, EditReport& report, std::string& error)
+                const EditSettings& settings, Clip& out, EditReport& report, std::string& error)
 {
   TakeView dv, cv;
   if (!BindClip(destination, dv, "take", error) || !BindClip(clipIn, cv, "clip", error))
@@ -1161,7 +1179,8 @@ bool InsertTake(const Clip& destination, const Clip& clipIn, long long at,
       return false;
     }
     report.Notes.push_back("the clip (" + std::to_string(cv.FrameRate()) +
-      " Hz) was resampled to the take's " + std::to_string(dv.FrameRate()) + " Hz");
+                           " Hz) was resampled to the take's " + std::to_string(dv.FrameRate()) +
+                           " Hz");
     if (!BindClip(clip, cv, "clip", error))
     {
       return false;
@@ -1227,9 +1246,11 @@ bool InsertTake(const Clip& destination, const Clip& clipIn, long long at,
   {
     return false;
   }
-  AppendHistory(out.Take, "insert a clip of " + std::to_string(C) + " frames at frame " +
-      std::to_string(at) + " (" + Seconds(dv.FrameTime(at)) + ") of " + std::to_string(F) +
-      " frames; blend " + std::to_string(settings.BlendFrames) + " frames each side" + alignNote);
+  AppendHistory(out.Take,
+                "insert a clip of " + std::to_string(C) + " frames at frame " + std::to_string(at) +
+                  " (" + Seconds(dv.FrameTime(at)) + ") of " + std::to_string(F) +
+                  " frames; blend " + std::to_string(settings.BlendFrames) + " frames each side" +
+                  alignNote);
   return true;
 }
 
@@ -1304,7 +1325,8 @@ bool ResampleTake(const Clip& in, double rate, Clip& out, EditReport& report, st
     }
   }
   // Other point data and per-frame field data: the nearest frame.
-  auto nearest = [&](long long g) {
+  auto nearest = [&](long long g)
+  {
     const SamplePlace& p = places[g];
     return (p.Fraction > 0.5 && p.Index + 1 < F) ? p.Index + 1 : p.Index;
   };
@@ -1313,7 +1335,7 @@ bool ResampleTake(const Clip& in, double rate, Clip& out, EditReport& report, st
   {
     vtkAbstractArray* a = pd->GetAbstractArray(i);
     if (!a || !a->GetName() || std::strcmp(a->GetName(), mocap::arrays::Valid) == 0 ||
-      std::strcmp(a->GetName(), mocap::arrays::Orientation) == 0)
+        std::strcmp(a->GetName(), mocap::arrays::Orientation) == 0)
     {
       continue;
     }
@@ -1333,8 +1355,8 @@ bool ResampleTake(const Clip& in, double rate, Clip& out, EditReport& report, st
       continue;
     }
     if (std::strcmp(a->GetName(), "TRC:BlankSamples") == 0 ||
-      std::strcmp(a->GetName(), "FrameNumbers") == 0 ||
-      std::strcmp(a->GetName(), "FrameTimes") == 0)
+        std::strcmp(a->GetName(), "FrameNumbers") == 0 ||
+        std::strcmp(a->GetName(), "FrameTimes") == 0)
     {
       continue; // they describe the rows of the file read, which resampling replaces
     }
@@ -1414,9 +1436,10 @@ bool ResampleTake(const Clip& in, double rate, Clip& out, EditReport& report, st
   }
   out.Take = take;
   out.Analog = analog;
-  AppendHistory(take, "resample " + std::to_string(F) + " frames at " +
-      std::to_string(v.FrameRate()) + " Hz to " + std::to_string(G) + " frames at " +
-      std::to_string(rate) + " Hz (positions cubic, orientations slerp)");
+  AppendHistory(take,
+                "resample " + std::to_string(F) + " frames at " + std::to_string(v.FrameRate()) +
+                  " Hz to " + std::to_string(G) + " frames at " + std::to_string(rate) +
+                  " Hz (positions cubic, orientations slerp)");
   const std::string check = vtkMocapTake::Validate(take);
   if (!check.empty())
   {

@@ -36,7 +36,7 @@ constexpr const char* HistoryArray = "History";
 struct EditSettings
 {
   /// Frames re-interpolated on each side of a seam (0: none).
-  long long BlendFrames = 5;
+  long long BlendFrames = 10;
   /// Paste and append: move the clip (and the rest of the destination after it) so that its
   /// root continues from the destination's root position and heading.
   bool Align = true;
@@ -51,12 +51,13 @@ struct EditReport
 };
 
 /// The frames [range) of `in`. StartTime moves with the first frame kept.
-MOCAPVTKFILTERSEDITING_EXPORT bool ExtractFrames(const Clip& in, const FrameRange& range,
-  Clip& out, EditReport& report, std::string& error);
+MOCAPVTKFILTERSEDITING_EXPORT bool ExtractFrames(const Clip& in, const FrameRange& range, Clip& out,
+                                                 EditReport& report, std::string& error);
 
 /// `in` without the frames [range); the seam where it closes up is blended.
 MOCAPVTKFILTERSEDITING_EXPORT bool RemoveFrames(const Clip& in, const FrameRange& range,
-  const EditSettings& settings, Clip& out, EditReport& report, std::string& error);
+                                                const EditSettings& settings, Clip& out,
+                                                EditReport& report, std::string& error);
 
 /**
  * `clip` inserted into `destination` before frame `at` (0..frames; frames appends). The clip
@@ -64,11 +65,12 @@ MOCAPVTKFILTERSEDITING_EXPORT bool RemoveFrames(const Clip& in, const FrameRange
  * seams are blended.
  */
 MOCAPVTKFILTERSEDITING_EXPORT bool InsertTake(const Clip& destination, const Clip& clip,
-  long long at, const EditSettings& settings, Clip& out, EditReport& report, std::string& error);
+                                              long long at, const EditSettings& settings, Clip& out,
+                                              EditReport& report, std::string& error);
 
 /// `in` resampled to `rate` Hz over the same duration (positions cubic, orientations slerp).
-MOCAPVTKFILTERSEDITING_EXPORT bool ResampleTake(
-  const Clip& in, double rate, Clip& out, EditReport& report, std::string& error);
+MOCAPVTKFILTERSEDITING_EXPORT bool ResampleTake(const Clip& in, double rate, Clip& out,
+                                                EditReport& report, std::string& error);
 
 /**
  * "" when `a` and `b` have the same joints (names and parents, in order) and orientations
@@ -87,15 +89,15 @@ MOCAPVTKFILTERSEDITING_EXPORT std::vector<std::string> History(vtkPolyData* take
  * arrays (JointNames, JointParents, BVH:Offsets, BVH:Channels, BVH:EndSite), the History, an
  * event list (Event*) or a C3D parameter (C3D:*).
  */
-MOCAPVTKFILTERSEDITING_EXPORT bool IsPerFrameFieldArray(
-  const std::string& name, long long tuples, long long frames);
+MOCAPVTKFILTERSEDITING_EXPORT bool IsPerFrameFieldArray(const std::string& name, long long tuples,
+                                                        long long frames);
 
 /**
  * Re-interpolate `window` of `take` for all joints (Valid 2). Until the gap filler of
  * Filters/Interpolation has its frame-range mode this is InterimLinearSeamBlend.
  */
-MOCAPVTKFILTERSEDITING_EXPORT bool BlendSeam(
-  vtkPolyData* take, const FrameRange& window, std::string& error);
+MOCAPVTKFILTERSEDITING_EXPORT bool BlendSeam(vtkPolyData* take, const FrameRange& window,
+                                             std::string& error);
 } // namespace edit
 } // namespace mocap
 

@@ -25,13 +25,14 @@ void vtkMocapConcatenateTakes::SetSecondAnalogData(vtkTable* table)
   this->SetInputDataInternal(3, table);
 }
 
-int vtkMocapConcatenateTakes::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMocapConcatenateTakes::RequestInformation(vtkInformation* request,
+                                                 vtkInformationVector** inputVector,
+                                                 vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
   mocap::edit::TakeInfo info, second;
   if (mocap::edit::GetInputInfo(inputVector[0], info) &&
-    mocap::edit::GetInputInfo(inputVector[1], second))
+      mocap::edit::GetInputInfo(inputVector[1], second))
   {
     info.Frames += mocap::edit::ResampledCount(second.Frames, second.Rate, info.Rate);
     mocap::edit::SetOutputInfo(outputVector, info);
@@ -44,11 +45,13 @@ int vtkMocapConcatenateTakes::RequestInformation(
 }
 
 bool vtkMocapConcatenateTakes::Edit(const std::vector<mocap::edit::Clip>& inputs,
-  mocap::edit::Clip& output, mocap::edit::EditReport& report, std::string& error)
+                                    mocap::edit::Clip& output, mocap::edit::EditReport& report,
+                                    std::string& error)
 {
   mocap::edit::EditSettings settings;
   settings.BlendFrames = this->BlendFrames;
   settings.Align = this->Align;
   return mocap::edit::InsertTake(inputs[0], inputs[1],
-    vtkMocapTake::GetNumberOfFrames(inputs[0].Take), settings, output, report, error);
+                                 vtkMocapTake::GetNumberOfFrames(inputs[0].Take), settings, output,
+                                 report, error);
 }

@@ -7,7 +7,7 @@
  * continue from take 0's last root position and heading. Takes with different joints cannot
  * be joined: the error names the joints that differ.
  *
- * Settings: Align (true), BlendFrames (5).
+ * Settings: Align (true), BlendFrames (10).
  *
  * Ports as vtkMocapEditFilter: the takes (ports 0, 1), their optional analog tables (ports 2, 3).
  * RequestInformation publishes the new NUMBER_OF_FRAMES (and FRAME_RATE, START_TIME) computed
@@ -46,9 +46,9 @@ protected:
   ~vtkMocapConcatenateTakes() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                         vtkInformationVector* outputVector) override;
   bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-    mocap::edit::EditReport& report, std::string& error) override;
+            mocap::edit::EditReport& report, std::string& error) override;
 
   bool Align = true;
 

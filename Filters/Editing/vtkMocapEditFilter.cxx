@@ -58,7 +58,8 @@ int vtkMocapEditFilter::FillOutputPortInformation(int port, vtkInformation* info
 }
 
 int vtkMocapEditFilter::RequestTake(vtkPolyData*, const mocap::TakeView&, vtkPolyData* output,
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+                                    vtkInformationVector** inputVector,
+                                    vtkInformationVector* outputVector)
 {
   std::vector<mocap::edit::Clip> inputs(static_cast<std::size_t>(this->NumberOfTakes));
   for (int i = 0; i < this->NumberOfTakes; ++i)

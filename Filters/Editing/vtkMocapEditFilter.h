@@ -14,7 +14,7 @@
  * rate, the C3D frame and event parameters; the take's `History` gets one line. Notes (events
  * dropped, a clip resampled) are reported with vtkWarningMacro.
  *
- * Settings shared by the subclasses that join takes: BlendFrames (5), frames re-interpolated
+ * Settings shared by the subclasses that join takes: BlendFrames (10), frames re-interpolated
  * on each side of a seam, marked Valid 2.
  */
 #ifndef vtkMocapEditFilter_h
@@ -44,7 +44,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Frames re-interpolated on each side of a seam (default 5).
+  /// Frames re-interpolated on each side of a seam (default 10).
   vtkSetClampMacro(BlendFrames, int, 0, 100000);
   vtkGetMacro(BlendFrames, int);
   ///@}
@@ -66,17 +66,17 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestTake(vtkPolyData* input, const mocap::TakeView& view, vtkPolyData* output,
-    vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+                  vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
   /**
    * The edit: `inputs` holds the takes (with their analog tables) in port order. Fill
    * `output`; on failure set `error` and return false.
    */
   virtual bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-    mocap::edit::EditReport& report, std::string& error) = 0;
+                    mocap::edit::EditReport& report, std::string& error) = 0;
 
   int NumberOfTakes = 1;
-  int BlendFrames = 5;
+  int BlendFrames = 10;
 
 private:
   vtkMocapEditFilter(const vtkMocapEditFilter&) = delete;

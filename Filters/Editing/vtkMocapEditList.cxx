@@ -115,9 +115,9 @@ namespace
 {
 // Apply one parsed action to `from`, giving `to`.
 bool Perform(const std::vector<std::string>& w, const State& from, State& to,
-  const mocap::edit::EditSettings& settings, const vtkMocapEditList::ClipLoader& loader,
-  vtkPolyData* givenTake, vtkTable* givenAnalog, mocap::edit::EditReport& report,
-  std::string& error)
+             const mocap::edit::EditSettings& settings, const vtkMocapEditList::ClipLoader& loader,
+             vtkPolyData* givenTake, vtkTable* givenAnalog, mocap::edit::EditReport& report,
+             std::string& error)
 {
   using namespace mocap::edit;
   vtkPolyData* take = from.Take.Take;
@@ -126,7 +126,8 @@ bool Perform(const std::vector<std::string>& w, const State& from, State& to,
   const double start = vtkMocapTake::GetStartTime(take);
   const std::string& action = w[0];
   to = from;
-  auto needs = [&](std::size_t lo, std::size_t hi, const char* usage) {
+  auto needs = [&](std::size_t lo, std::size_t hi, const char* usage)
+  {
     if (w.size() < lo || w.size() > hi)
     {
       error = "'" + action + "' takes " + usage;
@@ -134,7 +135,8 @@ bool Perform(const std::vector<std::string>& w, const State& from, State& to,
     }
     return true;
   };
-  auto range = [&](FrameRange& r) {
+  auto range = [&](FrameRange& r)
+  {
     FramePosition a, b;
     return ParseRange(w[1], a, b, error) && ResolveRange(a, b, F, start, rate, r, error);
   };
@@ -316,8 +318,8 @@ bool vtkMocapEditList::ApplyActions(const char* text)
       }
       if (!this->ApplyAction(action.c_str()))
       {
-        const std::string error = "line " + std::to_string(number) + " (" + action + "): " +
-          in.LastError;
+        const std::string error =
+          "line " + std::to_string(number) + " (" + action + "): " + in.LastError;
         in.States = saved;
         in.Current = savedCurrent;
         in.LastError = error;
@@ -356,13 +358,14 @@ bool vtkMocapEditList::Resample(double frameRate)
   return this->ApplyAction(os.str().c_str());
 }
 
-bool vtkMocapEditList::PasteTake(
-  const char* at, vtkPolyData* take, vtkTable* analog, const char* label)
+bool vtkMocapEditList::PasteTake(const char* at, vtkPolyData* take, vtkTable* analog,
+                                 const char* label)
 {
   Internals& in = *this->Internal;
   const ClipLoader saved = in.Loader;
   in.Loader = [take, analog](const std::string&, vtkSmartPointer<vtkPolyData>& t,
-                vtkSmartPointer<vtkTable>& a, std::string& error) {
+                             vtkSmartPointer<vtkTable>& a, std::string& error)
+  {
     if (!take)
     {
       error = "no take to paste";
@@ -372,8 +375,9 @@ bool vtkMocapEditList::PasteTake(
     a = analog;
     return true;
   };
-  const bool ok = this->ApplyAction((std::string("paste ") + (at ? at : "") + " " +
-    Quoted(label && *label ? label : "take")).c_str());
+  const bool ok = this->ApplyAction(
+    (std::string("paste ") + (at ? at : "") + " " + Quoted(label && *label ? label : "take"))
+      .c_str());
   in.Loader = saved;
   return ok;
 }
@@ -383,7 +387,8 @@ bool vtkMocapEditList::Append(vtkPolyData* take, vtkTable* analog, const char* l
   Internals& in = *this->Internal;
   const ClipLoader saved = in.Loader;
   in.Loader = [take, analog](const std::string&, vtkSmartPointer<vtkPolyData>& t,
-                vtkSmartPointer<vtkTable>& a, std::string& error) {
+                             vtkSmartPointer<vtkTable>& a, std::string& error)
+  {
     if (!take)
     {
       error = "no take to append";
@@ -393,8 +398,7 @@ bool vtkMocapEditList::Append(vtkPolyData* take, vtkTable* analog, const char* l
     a = analog;
     return true;
   };
-  const bool ok =
-    this->ApplyAction(("append " + Quoted(label && *label ? label : "take")).c_str());
+  const bool ok = this->ApplyAction(("append " + Quoted(label && *label ? label : "take")).c_str());
   in.Loader = saved;
   return ok;
 }
@@ -504,7 +508,9 @@ int vtkMocapEditList::GetNumberOfLastSeams()
 vtkIdType vtkMocapEditList::GetLastSeam(int i)
 {
   const auto& s = this->Internal->LastReport.Seams;
-  return i >= 0 && i < static_cast<int>(s.size()) ? static_cast<vtkIdType>(s[static_cast<std::size_t>(i)]) : -1;
+  return i >= 0 && i < static_cast<int>(s.size())
+    ? static_cast<vtkIdType>(s[static_cast<std::size_t>(i)])
+    : -1;
 }
 
 void vtkMocapEditList::SetClipLoader(const ClipLoader& loader)

@@ -43,7 +43,7 @@
 #include <vector> // for std::vector
 #ifndef __VTK_WRAP__
 #include "vtkSmartPointer.h" // for vtkSmartPointer
-#include <functional>         // for std::function
+#include <functional>        // for std::function
 #endif
 
 class vtkPolyData;
@@ -57,7 +57,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Frames re-interpolated on each side of a seam (default 5).
+  /// Frames re-interpolated on each side of a seam (default 10).
   vtkSetClampMacro(BlendFrames, int, 0, 100000);
   vtkGetMacro(BlendFrames, int);
   ///@}
@@ -127,8 +127,8 @@ public:
    * How the FILE forms of ApplyAction load a take: fill `take` (and `analog`, may stay null),
    * or return false with `error` naming the file and the problem.
    */
-  using ClipLoader = std::function<bool(const std::string& file,
-    vtkSmartPointer<vtkPolyData>& take, vtkSmartPointer<vtkTable>& analog, std::string& error)>;
+  using ClipLoader = std::function<bool(const std::string& file, vtkSmartPointer<vtkPolyData>& take,
+                                        vtkSmartPointer<vtkTable>& analog, std::string& error)>;
   void SetClipLoader(const ClipLoader& loader);
 #endif
 
@@ -136,7 +136,7 @@ protected:
   vtkMocapEditList();
   ~vtkMocapEditList() override;
 
-  int BlendFrames = 5;
+  int BlendFrames = 10;
   bool Align = true;
 
 private:

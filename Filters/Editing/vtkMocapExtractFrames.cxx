@@ -17,14 +17,15 @@ void vtkMocapExtractFrames::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RangeInSeconds: " << this->RangeInSeconds << "\n";
 }
 
-int vtkMocapExtractFrames::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMocapExtractFrames::RequestInformation(vtkInformation* request,
+                                              vtkInformationVector** inputVector,
+                                              vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
   mocap::edit::TakeInfo info;
   mocap::edit::FrameRange r;
   if (mocap::edit::GetInputInfo(inputVector[0], info) &&
-    mocap::edit::RangeOf(info, this->Begin, this->End, this->RangeInSeconds, r))
+      mocap::edit::RangeOf(info, this->Begin, this->End, this->RangeInSeconds, r))
   {
     info.Start += r.Begin / info.Rate;
     info.Frames = r.Count();
@@ -38,10 +39,11 @@ int vtkMocapExtractFrames::RequestInformation(
 }
 
 bool vtkMocapExtractFrames::Edit(const std::vector<mocap::edit::Clip>& inputs,
-  mocap::edit::Clip& output, mocap::edit::EditReport& report, std::string& error)
+                                 mocap::edit::Clip& output, mocap::edit::EditReport& report,
+                                 std::string& error)
 {
   mocap::edit::FrameRange r;
-  return mocap::edit::RangeOfTake(inputs[0].Take, this->Begin, this->End, this->RangeInSeconds,
-           r, error) &&
+  return mocap::edit::RangeOfTake(inputs[0].Take, this->Begin, this->End, this->RangeInSeconds, r,
+                                  error) &&
     mocap::edit::ExtractFrames(inputs[0], r, output, report, error);
 }

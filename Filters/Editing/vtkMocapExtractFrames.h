@@ -42,9 +42,9 @@ protected:
   ~vtkMocapExtractFrames() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                         vtkInformationVector* outputVector) override;
   bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-    mocap::edit::EditReport& report, std::string& error) override;
+            mocap::edit::EditReport& report, std::string& error) override;
 
   double Begin = 0.0;
   double End = -1.0;

@@ -27,15 +27,16 @@ void vtkMocapInsertTake::SetClipAnalogData(vtkTable* table)
   this->SetInputDataInternal(3, table);
 }
 
-int vtkMocapInsertTake::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMocapInsertTake::RequestInformation(vtkInformation* request,
+                                           vtkInformationVector** inputVector,
+                                           vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
   mocap::edit::TakeInfo info, clip;
   long long at = 0;
   if (mocap::edit::GetInputInfo(inputVector[0], info) &&
-    mocap::edit::GetInputInfo(inputVector[1], clip) &&
-    mocap::edit::InsertionOf(info, this->At, this->AtInSeconds, at))
+      mocap::edit::GetInputInfo(inputVector[1], clip) &&
+      mocap::edit::InsertionOf(info, this->At, this->AtInSeconds, at))
   {
     info.Frames += mocap::edit::ResampledCount(clip.Frames, clip.Rate, info.Rate);
     mocap::edit::SetOutputInfo(outputVector, info);
@@ -48,7 +49,8 @@ int vtkMocapInsertTake::RequestInformation(
 }
 
 bool vtkMocapInsertTake::Edit(const std::vector<mocap::edit::Clip>& inputs,
-  mocap::edit::Clip& output, mocap::edit::EditReport& report, std::string& error)
+                              mocap::edit::Clip& output, mocap::edit::EditReport& report,
+                              std::string& error)
 {
   mocap::edit::EditSettings settings;
   settings.BlendFrames = this->BlendFrames;

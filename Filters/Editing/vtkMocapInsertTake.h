@@ -11,11 +11,11 @@
  * along at their new times.
  *
  * Settings: At (0; frames, or seconds with AtInSeconds; a negative At appends), AtInSeconds
- * (false), Align (true), BlendFrames (5).
+ * (false), Align (true), BlendFrames (10).
  *
- * Ports as vtkMocapEditFilter: take 0 and the clip (ports 0, 1), their optional analog tables (ports 2, 3).
- * RequestInformation publishes the new NUMBER_OF_FRAMES (and FRAME_RATE, START_TIME) computed
- * from the input's information keys alone.
+ * Ports as vtkMocapEditFilter: take 0 and the clip (ports 0, 1), their optional analog tables
+ * (ports 2, 3). RequestInformation publishes the new NUMBER_OF_FRAMES (and FRAME_RATE, START_TIME)
+ * computed from the input's information keys alone.
  */
 #ifndef vtkMocapInsertTake_h
 #define vtkMocapInsertTake_h
@@ -59,9 +59,9 @@ protected:
   ~vtkMocapInsertTake() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                         vtkInformationVector* outputVector) override;
   bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-    mocap::edit::EditReport& report, std::string& error) override;
+            mocap::edit::EditReport& report, std::string& error) override;
 
   double At = 0.0;
   bool AtInSeconds = false;

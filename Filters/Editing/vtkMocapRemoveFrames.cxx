@@ -18,15 +18,16 @@ void vtkMocapRemoveFrames::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Align: " << this->Align << "\n";
 }
 
-int vtkMocapRemoveFrames::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMocapRemoveFrames::RequestInformation(vtkInformation* request,
+                                             vtkInformationVector** inputVector,
+                                             vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
   mocap::edit::TakeInfo info;
   mocap::edit::FrameRange r;
   if (mocap::edit::GetInputInfo(inputVector[0], info) &&
-    mocap::edit::RangeOf(info, this->Begin, this->End, this->RangeInSeconds, r) &&
-    r.Count() < info.Frames)
+      mocap::edit::RangeOf(info, this->Begin, this->End, this->RangeInSeconds, r) &&
+      r.Count() < info.Frames)
   {
     if (r.Begin == 0)
     {
@@ -43,13 +44,14 @@ int vtkMocapRemoveFrames::RequestInformation(
 }
 
 bool vtkMocapRemoveFrames::Edit(const std::vector<mocap::edit::Clip>& inputs,
-  mocap::edit::Clip& output, mocap::edit::EditReport& report, std::string& error)
+                                mocap::edit::Clip& output, mocap::edit::EditReport& report,
+                                std::string& error)
 {
   mocap::edit::FrameRange r;
   mocap::edit::EditSettings settings;
   settings.BlendFrames = this->BlendFrames;
   settings.Align = this->Align;
-  return mocap::edit::RangeOfTake(inputs[0].Take, this->Begin, this->End, this->RangeInSeconds,
-           r, error) &&
+  return mocap::edit::RangeOfTake(inputs[0].Take, this->Begin, this->End, this->RangeInSeconds, r,
+                                  error) &&
     mocap::edit::RemoveFrames(inputs[0], r, settings, output, report, error);
 }

@@ -11,7 +11,7 @@
  * they stay where they were. Events in the cut are dropped with a warning.
  *
  * Settings: Begin (0), End (-1: the end), RangeInSeconds (false), Align (true),
- * BlendFrames (5).
+ * BlendFrames (10).
  *
  * Ports as vtkMocapEditFilter: one take (port 0) and its optional analog table (port 1).
  * RequestInformation publishes the new NUMBER_OF_FRAMES (and FRAME_RATE, START_TIME) computed
@@ -54,9 +54,9 @@ protected:
   ~vtkMocapRemoveFrames() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                         vtkInformationVector* outputVector) override;
   bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-    mocap::edit::EditReport& report, std::string& error) override;
+            mocap::edit::EditReport& report, std::string& error) override;
 
   double Begin = 0.0;
   double End = -1.0;

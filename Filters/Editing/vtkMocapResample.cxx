@@ -15,8 +15,9 @@ void vtkMocapResample::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrameRate: " << this->FrameRate << "\n";
 }
 
-int vtkMocapResample::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMocapResample::RequestInformation(vtkInformation* request,
+                                         vtkInformationVector** inputVector,
+                                         vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
   mocap::edit::TakeInfo info;
@@ -33,8 +34,8 @@ int vtkMocapResample::RequestInformation(
   return 1;
 }
 
-bool vtkMocapResample::Edit(const std::vector<mocap::edit::Clip>& inputs,
-  mocap::edit::Clip& output, mocap::edit::EditReport& report, std::string& error)
+bool vtkMocapResample::Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
+                            mocap::edit::EditReport& report, std::string& error)
 {
   if (!(this->FrameRate > 0))
   {

@@ -40,9 +40,9 @@ protected:
   ~vtkMocapResample() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+                         vtkInformationVector* outputVector) override;
   bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-    mocap::edit::EditReport& report, std::string& error) override;
+            mocap::edit::EditReport& report, std::string& error) override;
 
   double FrameRate = 0.0;
 

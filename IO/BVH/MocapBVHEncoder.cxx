@@ -39,7 +39,7 @@ double Unwrapped(double degrees, double reference)
 // Angles (degrees) for rotation channels about `axes` (1 to 3 of them) that compose to `q`,
 // nearest `reference` (may be null). `residual` gets the rotation left unexpressed.
 void SolveAngles(const Eigen::Quaterniond& q, const std::vector<int>& axes, const double* reference,
-  double* angles, double& residual)
+                 double* angles, double& residual)
 {
   const std::size_t n = axes.size();
   std::vector<int> full = axes;
@@ -59,14 +59,15 @@ void SolveAngles(const Eigen::Quaterniond& q, const std::vector<int>& axes, cons
   const Eigen::Vector3d e = q.toRotationMatrix().eulerAngles(full[0], full[1], full[2]) * Degrees;
   // Two solutions: Eigen's, and the one through the other branch of the middle angle.
   const bool proper = full[0] == full[2];
-  std::array<Eigen::Vector3d, 2> candidates = { e,
-    Eigen::Vector3d(e[0] + 180.0, proper ? -e[1] : 180.0 - e[1], e[2] + 180.0) };
+  std::array<Eigen::Vector3d, 2> candidates = {
+    e, Eigen::Vector3d(e[0] + 180.0, proper ? -e[1] : 180.0 - e[1], e[2] + 180.0)
+  };
   double best = 1e300;
   Eigen::Vector3d chosen = e;
   for (Eigen::Vector3d c : candidates)
   {
-    const Eigen::Quaterniond r = AboutAxis(full[0], c[0]) * AboutAxis(full[1], c[1]) *
-      AboutAxis(full[2], c[2]);
+    const Eigen::Quaterniond r =
+      AboutAxis(full[0], c[0]) * AboutAxis(full[1], c[1]) * AboutAxis(full[2], c[2]);
     if (AngleBetween(r, q) > 1e-6)
     {
       continue; // not a solution (the branch formula does not apply to this order)
@@ -118,7 +119,7 @@ Eigen::Quaterniond ChannelRotation(const std::vector<Channel>& channels, const d
 }
 
 bool EncodeMotion(const Document& doc, const EncodeInput& input, double* motion,
-  EncodeReport& report, std::string& error)
+                  EncodeReport& report, std::string& error)
 {
   const std::size_t J = doc.Joints.size();
   const std::size_t C = static_cast<std::size_t>(doc.ChannelCount);
@@ -150,8 +151,8 @@ bool EncodeMotion(const Document& doc, const EncodeInput& input, double* motion,
       const std::size_t sample = f * J + j;
       const int p = joint.Parent;
       const bool missing = (input.Valid &&
-                             (input.Valid[sample] == 0 ||
-                               (p >= 0 && input.Valid[f * J + static_cast<std::size_t>(p)] == 0)));
+                            (input.Valid[sample] == 0 ||
+                             (p >= 0 && input.Valid[f * J + static_cast<std::size_t>(p)] == 0)));
       const Eigen::Quaterniond qj = QuaternionFromWXYZ(input.Orientations + 4 * sample);
       const Eigen::Vector3d pj(input.Positions + 3 * sample);
       Eigen::Quaterniond qp = Eigen::Quaterniond::Identity();
@@ -269,11 +270,12 @@ std::string FormatNumber(double value, int decimals)
 namespace
 {
 void WriteJoint(std::ostream& out, const Document& doc, const std::vector<std::vector<int>>& kids,
-  int j, int depth, int decimals)
+                int j, int depth, int decimals)
 {
   const Joint& joint = doc.Joints[j];
   const std::string indent(depth, '\t');
-  auto offset = [&](const double* o) {
+  auto offset = [&](const double* o)
+  {
     return FormatNumber(o[0], decimals) + " " + FormatNumber(o[1], decimals) + " " +
       FormatNumber(o[2], decimals);
   };
@@ -283,8 +285,7 @@ void WriteJoint(std::ostream& out, const Document& doc, const std::vector<std::v
     out << indent << "\tOFFSET " << offset(joint.Offset) << "\n" << indent << "}\n";
     return;
   }
-  out << indent << (joint.Parent < 0 ? "ROOT " : "JOINT ") << joint.Name << "\n"
-      << indent << "{\n";
+  out << indent << (joint.Parent < 0 ? "ROOT " : "JOINT ") << joint.Name << "\n" << indent << "{\n";
   out << indent << "\tOFFSET " << offset(joint.Offset) << "\n";
   out << indent << "\tCHANNELS " << joint.Channels.size();
   for (Channel c : joint.Channels)
@@ -300,8 +301,8 @@ void WriteJoint(std::ostream& out, const Document& doc, const std::vector<std::v
 }
 } // namespace
 
-void WriteDocument(std::ostream& out, const Document& doc, const double* motion,
-  std::size_t frames, const std::string& frameTime, int decimals)
+void WriteDocument(std::ostream& out, const Document& doc, const double* motion, std::size_t frames,
+                   const std::string& frameTime, int decimals)
 {
   std::vector<std::vector<int>> kids(doc.Joints.size());
   for (std::size_t j = 0; j < doc.Joints.size(); ++j)

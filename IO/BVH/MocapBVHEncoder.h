@@ -37,10 +37,10 @@ struct EncodeInput
 
 struct EncodeReport
 {
-  std::size_t HintedJoints = 0;  ///< joint-frames written from the original row
-  std::size_t SolvedJoints = 0;  ///< joint-frames solved from the pose
-  std::size_t HeldSamples = 0;   ///< missing joint-frames written as the frame before
-  double LargestResidual = 0.0;  ///< radians: rotation the channels could not express
+  std::size_t HintedJoints = 0; ///< joint-frames written from the original row
+  std::size_t SolvedJoints = 0; ///< joint-frames solved from the pose
+  std::size_t HeldSamples = 0;  ///< missing joint-frames written as the frame before
+  double LargestResidual = 0.0; ///< radians: rotation the channels could not express
 };
 
 /**
@@ -49,7 +49,7 @@ struct EncodeReport
  * for a joint with more than three rotation channels.
  */
 MOCAPVTKIOBVH_EXPORT bool EncodeMotion(const Document& doc, const EncodeInput& input,
-  double* motion, EncodeReport& report, std::string& error);
+                                       double* motion, EncodeReport& report, std::string& error);
 
 /// `value` with `decimals` digits after the point, trailing zeros dropped ("-0" is "0").
 MOCAPVTKIOBVH_EXPORT std::string FormatNumber(double value, int decimals);
@@ -59,11 +59,12 @@ MOCAPVTKIOBVH_EXPORT std::string FormatNumber(double value, int decimals);
  * MOTION with `frames` rows of `motion`. `frameTime` is written as given.
  */
 MOCAPVTKIOBVH_EXPORT void WriteDocument(std::ostream& out, const Document& doc,
-  const double* motion, std::size_t frames, const std::string& frameTime, int decimals);
+                                        const double* motion, std::size_t frames,
+                                        const std::string& frameTime, int decimals);
 
 /// The local rotation of `channels` (degrees, in listed order) as a quaternion.
-MOCAPVTKIOBVH_EXPORT Eigen::Quaterniond ChannelRotation(
-  const std::vector<Channel>& channels, const double* values);
+MOCAPVTKIOBVH_EXPORT Eigen::Quaterniond ChannelRotation(const std::vector<Channel>& channels,
+                                                        const double* values);
 } // namespace bvh
 } // namespace mocap
 

@@ -45,8 +45,8 @@ using mocap::bvh::Channel;
 
 bool ParseChannels(const std::string& text, std::vector<Channel>& channels)
 {
-  static const char* names[] = { "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation",
-    "Zrotation" };
+  static const char* names[] = { "Xposition", "Yposition", "Zposition",
+                                 "Xrotation", "Yrotation", "Zrotation" };
   std::istringstream ss(text);
   std::string word;
   channels.clear();
@@ -122,7 +122,8 @@ void vtkMocapBVHWriter::WriteData()
 {
   this->SetErrorCode(vtkErrorCode::NoError);
   const std::string target = this->FileName;
-  auto fail = [&](unsigned long code, const std::string& message) {
+  auto fail = [&](unsigned long code, const std::string& message)
+  {
     vtkErrorMacro(<< (target.empty() ? std::string("BVH writer") : target) << ": " << message);
     this->SetErrorCode(code);
   };
@@ -142,8 +143,8 @@ void vtkMocapBVHWriter::WriteData()
   if (!view.HasOrientation())
   {
     fail(vtkErrorCode::UnknownError,
-      "the take has no orientations (a marker-only take): BVH stores joint rotations, which "
-      "cannot be made from independent markers; write it as .c3d, .trc, .h5 or .csv");
+         "the take has no orientations (a marker-only take): BVH stores joint rotations, which "
+         "cannot be made from independent markers; write it as .c3d, .trc, .h5 or .csv");
     return;
   }
   const int J = view.Joints();
@@ -176,7 +177,7 @@ void vtkMocapBVHWriter::WriteData()
     joint.Parent = view.Parents()[j];
     joint.EndSite = endArray && endArray->GetNumberOfTuples() == J && endArray->GetTuple1(j) != 0;
     if (!ParseChannels(channelsArray->GetValue(j), joint.Channels) ||
-      (joint.EndSite && !joint.Channels.empty()))
+        (joint.EndSite && !joint.Channels.empty()))
     {
       own = false;
       break;
@@ -238,8 +239,8 @@ void vtkMocapBVHWriter::WriteData()
       {
         joint.Channels = { Channel::Xposition, Channel::Yposition, Channel::Zposition };
       }
-      joint.Channels.insert(
-        joint.Channels.end(), { Channel::Zrotation, Channel::Xrotation, Channel::Yrotation });
+      joint.Channels.insert(joint.Channels.end(),
+                            { Channel::Zrotation, Channel::Xrotation, Channel::Yrotation });
       const int p = joint.Parent;
       for (vtkIdType f = 0; p >= 0 && f < F; ++f)
       {
@@ -300,7 +301,7 @@ void vtkMocapBVHWriter::WriteData()
   std::vector<double> hints;
   auto* motionArray = vtkDataArray::SafeDownCast(fd->GetAbstractArray("BVH:Motion"));
   if (own && !turn && motionArray && motionArray->GetNumberOfTuples() == F &&
-    motionArray->GetNumberOfComponents() == doc.ChannelCount)
+      motionArray->GetNumberOfComponents() == doc.ChannelCount)
   {
     hints.resize(static_cast<std::size_t>(F) * doc.ChannelCount);
     for (vtkIdType f = 0; f < F; ++f)
@@ -359,7 +360,7 @@ void vtkMocapBVHWriter::WriteData()
     probe.FrameTimeText = frameTime;
     probe.FrameTime = std::atof(frameTime.c_str());
     if (!(probe.FrameTime > 0) ||
-      std::fabs(probe.FrameRate() - view.FrameRate()) > 1e-9 * view.FrameRate())
+        std::fabs(probe.FrameRate() - view.FrameRate()) > 1e-9 * view.FrameRate())
     {
       frameTime.clear();
     }
@@ -372,15 +373,16 @@ void vtkMocapBVHWriter::WriteData()
   const int decimals = this->Precision;
   const bool written = mocap::WriteAtomically(
     target,
-    [&](const std::string& temporary, std::string& why) {
+    [&](const std::string& temporary, std::string& why)
+    {
       std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
       if (!out)
       {
         why = "cannot create the file";
         return false;
       }
-      mocap::bvh::WriteDocument(
-        out, doc, motion.data(), static_cast<std::size_t>(F), frameTime, decimals);
+      mocap::bvh::WriteDocument(out, doc, motion.data(), static_cast<std::size_t>(F), frameTime,
+                                decimals);
       out.close();
       if (!out)
       {

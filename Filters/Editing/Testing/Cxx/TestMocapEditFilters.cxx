@@ -14,11 +14,11 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
-#include "vtkPolyDataAlgorithm.h"
-#include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkTable.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +45,8 @@ public:
 
 protected:
   KeyedSource() { this->SetNumberOfInputPorts(0); }
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  int RequestInformation(vtkInformation*, vtkInformationVector**,
+                         vtkInformationVector* out) override
   {
     vtkMocapTake::SetTakeInformation(out->GetInformationObject(0), this->Frames, 2, 100.0, 0.5);
     return 1;

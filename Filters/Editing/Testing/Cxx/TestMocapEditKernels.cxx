@@ -41,7 +41,7 @@ TEST(MocapEditKernels, RangesInFramesAndSeconds)
 
 TEST(MocapEditKernels, ResampleCounts)
 {
-  EXPECT_EQ(ResampledCount(450, 50, 100), 899); // 8.98 s at 100 Hz: 899 frames
+  EXPECT_EQ(ResampledCount(450, 50, 100), 899);  // 8.98 s at 100 Hz: 899 frames
   EXPECT_EQ(ResampledCount(2752, 120, 30), 688); // 2751/4 = 687.75 -> 687 + 1
   EXPECT_EQ(ResampledCount(1, 120, 30), 1);
   EXPECT_EQ(ResampledCount(0, 120, 30), 0);
@@ -92,8 +92,8 @@ TEST(MocapEditKernels, HeadingAndRootMatch)
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.7, up));
   EXPECT_NEAR(Heading(turn, up) - Heading(Eigen::Quaterniond::Identity(), up), 0.7, 1e-12);
   // A pitched orientation keeps its heading.
-  const Eigen::Quaterniond pitched = turn * Eigen::Quaterniond(Eigen::AngleAxisd(0.3,
-                                               Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond pitched =
+    turn * Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
   EXPECT_NEAR(Heading(pitched, up), Heading(turn, up), 1e-12);
   EXPECT_EQ(UpVector("-Z"), -Eigen::Vector3d::UnitZ());
 

@@ -76,7 +76,8 @@ std::vector<double> Events(vtkPolyData* take)
 bool SameFrames(vtkPolyData* a, long long fa, vtkPolyData* b, long long fb, long long n)
 {
   const int J = vtkMocapTake::GetNumberOfJoints(a);
-  auto block = [&](vtkDataArray* x, vtkDataArray* y, int width, std::size_t size) {
+  auto block = [&](vtkDataArray* x, vtkDataArray* y, int width, std::size_t size)
+  {
     if (!x || !y)
     {
       return x == y;
@@ -84,11 +85,11 @@ bool SameFrames(vtkPolyData* a, long long fa, vtkPolyData* b, long long fb, long
     const char* px = static_cast<const char*>(x->GetVoidPointer(0));
     const char* py = static_cast<const char*>(y->GetVoidPointer(0));
     return std::memcmp(px + fa * J * width * size, py + fb * J * width * size,
-             n * J * width * size) == 0;
+                       n * J * width * size) == 0;
   };
   return block(a->GetPoints()->GetData(), b->GetPoints()->GetData(), 3, 8) &&
-    block(a->GetPointData()->GetArray("Orientation"), b->GetPointData()->GetArray("Orientation"),
-      4, 8) &&
+    block(a->GetPointData()->GetArray("Orientation"), b->GetPointData()->GetArray("Orientation"), 4,
+          8) &&
     block(a->GetPointData()->GetArray("Valid"), b->GetPointData()->GetArray("Valid"), 1, 1);
 }
 
@@ -150,7 +151,7 @@ TEST(MocapEditList, CutMovesEventsAndAnalogWithTheirFrames)
   for (int c = 1; c < 4; ++c)
   {
     EXPECT_EQ(analog->GetValue(300 * 4 + 2, c).ToDouble(),
-      in.Analog->GetValue(400 * 4 + 2, c).ToDouble());
+              in.Analog->GetValue(400 * 4 + 2, c).ToDouble());
   }
   EXPECT_NEAR(analog->GetValue(300 * 4 + 2, 0).ToDouble(), 300 * 0.02 + 2 * 0.005, 1e-12);
   // The clipboard holds the 100 frames cut, with RIC, at their own times.
@@ -177,50 +178,67 @@ TEST(MocapEditList, CutMovesEventsAndAnalogWithTheirFrames)
 
 TEST(MocapEditList, C3DEditedAndWrittenKeepsEveryParameterGroup)
 {
-  MOCAP_CORPUS_FILE_OR_SKIP(path, "c3d.org/sample_00/Motion Analysis Corporation/Walk1.c3d");
-  Loaded in = ReadC3D(path);
-  vtkNew<vtkMocapEditList> list;
-  ASSERT_TRUE(list->SetSource(in.Take, in.Analog));
-  ASSERT_TRUE(list->ApplyActions("copy 10:40\ncut 100:120; paste 50")) << list->GetLastError();
-  const vtkIdType F = vtkMocapTake::GetNumberOfFrames(list->GetOutput());
-  EXPECT_EQ(F, 151); // the cut's 20 frames replaced the copied 30 on the clipboard
-  const std::string out = mocap::testing::TemporaryFile("edited-walk1.c3d");
-  vtkNew<vtkMocapC3DWriter> w;
-  w->SetFileName(out.c_str());
-  w->SetInputData(list->GetOutput());
-  w->SetAnalogData(list->GetAnalogOutput());
-  ASSERT_EQ(w->Write(), 1);
-  Loaded back = ReadC3D(out);
-  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(back.Take), F);
-  EXPECT_EQ(back.Analog->GetNumberOfRows(), F * 16);
-  auto groups = [](vtkPolyData* t) {
-    std::set<std::string> g;
-    auto* e = vtkStringArray::SafeDownCast(t->GetFieldData()->GetAbstractArray("C3D:Entries"));
-    for (vtkIdType i = 0; e && i < e->GetNumberOfValues(); ++i)
-    {
-      g.insert(e->GetValue(i));
-    }
-    return g;
-  };
-  const auto before = groups(in.Take), after = groups(back.Take);
-  EXPECT_EQ(before.size(), after.size());
-  for (const auto& key : before)
+  // Walk1 (Cortex) and Qualisys (QTM, first frame 705, POINT:LONG_FRAMES) edited, written and
+  // read back: every parameter group and parameter, the new frame count (the reader warns when
+  // a count disagrees with the data, which fails the test), the analog samples.
+  for (const char* name : { "c3d.org/sample_00/Motion Analysis Corporation/Walk1.c3d",
+                            "ezc3d-testFiles/Qualisys.c3d" })
   {
-    EXPECT_TRUE(after.count(key)) << key << " lost";
+    MOCAP_CORPUS_FILE_OR_SKIP(path, name);
+    Loaded in = ReadC3D(path);
+    const vtkIdType F0 = vtkMocapTake::GetNumberOfFrames(in.Take);
+    const vtkIdType S = in.Analog->GetNumberOfRows() / F0;
+    vtkNew<vtkMocapEditList> list;
+    ASSERT_TRUE(list->SetSource(in.Take, in.Analog));
+    ASSERT_TRUE(list->ApplyActions("copy 10:40\ncut 100:120; paste 50; trim 5:140"))
+      << list->GetLastError();
+    const vtkIdType F = vtkMocapTake::GetNumberOfFrames(list->GetOutput());
+    EXPECT_EQ(F, 135); // the cut's 20 frames replaced the copied 30 on the clipboard
+    const std::string out = mocap::testing::TemporaryFile("edited.c3d");
+    vtkNew<vtkMocapC3DWriter> w;
+    w->SetFileName(out.c_str());
+    w->SetInputData(list->GetOutput());
+    w->SetAnalogData(list->GetAnalogOutput());
+    ASSERT_EQ(w->Write(), 1);
+    Loaded back = ReadC3D(out);
+    ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(back.Take), F) << name;
+    EXPECT_EQ(back.Analog->GetNumberOfRows(), F * S);
+    EXPECT_NEAR(vtkMocapTake::GetStartTime(back.Take),
+                vtkMocapTake::GetStartTime(in.Take) + 5 / vtkMocapTake::GetFrameRate(in.Take),
+                1e-9);
+    auto keys = [](vtkPolyData* t)
+    {
+      std::set<std::string> g;
+      auto* e = vtkStringArray::SafeDownCast(t->GetFieldData()->GetAbstractArray("C3D:Entries"));
+      for (vtkIdType i = 0; e && i < e->GetNumberOfValues(); ++i)
+      {
+        g.insert(e->GetValue(i));
+      }
+      return g;
+    };
+    const auto before = keys(in.Take), after = keys(back.Take);
+    EXPECT_EQ(before.size(), after.size()) << name;
+    for (const auto& key : before)
+    {
+      EXPECT_TRUE(after.count(key)) << name << ": " << key << " lost";
+    }
+    for (const char* param : { "C3D:POINT:FRAMES", "C3D:POINT:LONG_FRAMES" })
+    {
+      for (vtkPolyData* t : { list->GetOutput(), back.Take.GetPointer() })
+      {
+        auto* a = vtkDataArray::SafeDownCast(t->GetFieldData()->GetAbstractArray(param));
+        if (a)
+        {
+          EXPECT_EQ(a->GetTuple1(0), F) << name << " " << param;
+        }
+      }
+    }
+    // Markers outside the blend windows are the file's, to float precision.
+    mocap::TakeView a, b;
+    std::string error;
+    ASSERT_TRUE(a.Bind(list->GetOutput(), error) && b.Bind(back.Take, error)) << error;
+    EXPECT_LT((a.Position(20, 0) - b.Position(20, 0)).norm(), 1e-3);
   }
-  auto* frames =
-    vtkDataArray::SafeDownCast(back.Take->GetFieldData()->GetAbstractArray("C3D:POINT:FRAMES"));
-  ASSERT_TRUE(frames);
-  EXPECT_EQ(frames->GetTuple1(0), F);
-  // The edited take's own copy of the parameters says the same before writing.
-  frames = vtkDataArray::SafeDownCast(
-    list->GetOutput()->GetFieldData()->GetAbstractArray("C3D:POINT:FRAMES"));
-  EXPECT_EQ(frames->GetTuple1(0), F);
-  // Markers outside the blend windows are the file's, to float precision.
-  mocap::TakeView a, b;
-  std::string error;
-  ASSERT_TRUE(a.Bind(list->GetOutput(), error) && b.Bind(back.Take, error)) << error;
-  EXPECT_LT((a.Position(20, 0) - b.Position(20, 0)).norm(), 1e-3);
 }
 
 TEST(MocapEditList, UndoAndRedoGiveBackEveryStateBitForBit)
@@ -230,14 +248,15 @@ TEST(MocapEditList, UndoAndRedoGiveBackEveryStateBitForBit)
   vtkNew<vtkMocapEditList> list;
   ASSERT_TRUE(list->SetSource(take));
   std::vector<vtkSmartPointer<vtkPolyData>> copies;
-  auto keep = [&] {
+  auto keep = [&]
+  {
     auto c = vtkSmartPointer<vtkPolyData>::New();
     c->DeepCopy(list->GetOutput());
     copies.push_back(c);
   };
   keep();
   for (const char* action :
-    { "copy 100:300", "cut 1000:1400", "paste 500", "trim 2s:20s", "resample 60", "paste 0" })
+       { "copy 100:300", "cut 1000:1400", "paste 500", "trim 2s:20s", "resample 60", "paste 0" })
   {
     ASSERT_TRUE(list->ApplyAction(action)) << action << ": " << list->GetLastError();
     keep();
@@ -262,8 +281,7 @@ TEST(MocapEditList, UndoAndRedoGiveBackEveryStateBitForBit)
   list->Undo();
   ASSERT_TRUE(list->Resample(30));
   EXPECT_EQ(list->GetNumberOfRedoSteps(), 0);
-  EXPECT_EQ(list->ToText(),
-    "copy 100:300\ncut 1000:1400\npaste 500\ntrim 2s:20s\nresample 30\n");
+  EXPECT_EQ(list->ToText(), "copy 100:300\ncut 1000:1400\npaste 500\ntrim 2s:20s\nresample 30\n");
   // The source is untouched by all of it.
   auto fresh = ReadBVH(path);
   ExpectIdentical(take, fresh);
@@ -305,7 +323,7 @@ TEST(MocapEditList, SeamsJumpNoMoreThanTheTakeMovesInAFrame)
     mocap::edit::FrameJumps(v.Positions().data(), v.Valid(), v.Frames(), v.Joints()), 99);
   ASSERT_GT(typical, 0.0);
   for (const char* actions : { "cut 600:900", "cut 1200:1260", "copy 300:700; paste 2000",
-         "copy 2400:2700; paste 150", "copy 0:500; append_self" })
+                               "copy 2400:2700; paste 150", "copy 0:500; append_self" })
   {
     vtkNew<vtkMocapEditList> list;
     list->SetBlendFrames(10);
@@ -321,8 +339,8 @@ TEST(MocapEditList, SeamsJumpNoMoreThanTheTakeMovesInAFrame)
     }
     mocap::TakeView o;
     ASSERT_TRUE(o.Bind(list->GetOutput(), error));
-    const auto jumps = mocap::edit::FrameJumps(o.Positions().data(), o.Valid(), o.Frames(),
-      o.Joints());
+    const auto jumps =
+      mocap::edit::FrameJumps(o.Positions().data(), o.Valid(), o.Frames(), o.Joints());
     ASSERT_GT(list->GetNumberOfLastSeams(), 0);
     for (int s = 0; s < list->GetNumberOfLastSeams(); ++s)
     {
@@ -376,7 +394,7 @@ TEST(MocapEditList, C3DResampleAnalogByItsOwnRate)
   for (int k : { 0, 17, 901 })
   {
     EXPECT_EQ(list->GetAnalogOutput()->GetValue(2 * k, 3).ToDouble(),
-      in.Analog->GetValue(k, 3).ToDouble());
+              in.Analog->GetValue(k, 3).ToDouble());
   }
   EXPECT_EQ(Events(list->GetOutput()).size(), 3u);
 }
@@ -413,11 +431,11 @@ TEST(MocapEditList, BadEditsSayWhyAndChangeNothing)
     const char* Actions;
     const char* Says;
   };
-  for (const Case& c : { Case{ "cut 1:5", "beyond the take's 2 frames" },
-         Case{ "copy 1:0", "reversed" }, Case{ "splice 0:1", "unknown action 'splice'" },
-         Case{ "paste 1", "clipboard is empty" }, Case{ "copy 0:1; paste 9", "outside" },
-         Case{ "cut 0:2", "no frames" }, Case{ "resample -3", "not a frame rate" },
-         Case{ "trim 0:1 0:2", "takes a range" } })
+  for (const Case& c :
+       { Case{ "cut 1:5", "beyond the take's 2 frames" }, Case{ "copy 1:0", "reversed" },
+         Case{ "splice 0:1", "unknown action 'splice'" }, Case{ "paste 1", "clipboard is empty" },
+         Case{ "copy 0:1; paste 9", "outside" }, Case{ "cut 0:2", "no frames" },
+         Case{ "resample -3", "not a frame rate" }, Case{ "trim 0:1 0:2", "takes a range" } })
   {
     EXPECT_FALSE(list->ApplyActions(c.Actions)) << c.Actions;
     EXPECT_NE(list->GetLastError().find(c.Says), std::string::npos)

@@ -70,7 +70,7 @@ void Compare(vtkPolyData* a, vtkPolyData* b, double& angle, double& distance)
 }
 
 const char* CorpusBVH[] = { "assimp-BVH/01_01.bvh", "bvh-python/test_mocapbank.bvh",
-  "bvh_anim/test_simple.bvh", "bvhio/example.bvh" };
+                            "bvh_anim/test_simple.bvh", "bvhio/example.bvh" };
 } // namespace
 
 TEST(MocapBVHWriter, EveryCorpusFileReadsBackToTheSameAngles)
@@ -101,7 +101,7 @@ TEST(MocapBVHWriter, EveryCorpusFileReadsBackToTheSameAngles)
       }
     }
     EXPECT_EQ(vtkMocapTake::GetFieldString(b, "BVH:FrameTime"),
-      vtkMocapTake::GetFieldString(a, "BVH:FrameTime"));
+              vtkMocapTake::GetFieldString(a, "BVH:FrameTime"));
     // The motion rows: the same numbers to the 6 decimals written.
     auto* ma = vtkDataArray::SafeDownCast(a->GetAbstractArray("BVH:Motion"));
     auto* mb = vtkDataArray::SafeDownCast(b->GetAbstractArray("BVH:Motion"));
@@ -110,10 +110,11 @@ TEST(MocapBVHWriter, EveryCorpusFileReadsBackToTheSameAngles)
     double worst = 0.0;
     for (vtkIdType i = 0; i < ma->GetNumberOfValues(); ++i)
     {
-      worst = std::max(worst, std::fabs(ma->GetComponent(i / ma->GetNumberOfComponents(),
-                                          i % ma->GetNumberOfComponents()) -
-                                mb->GetComponent(i / mb->GetNumberOfComponents(),
-                                  i % mb->GetNumberOfComponents())));
+      worst = std::max(
+        worst,
+        std::fabs(
+          ma->GetComponent(i / ma->GetNumberOfComponents(), i % ma->GetNumberOfComponents()) -
+          mb->GetComponent(i / mb->GetNumberOfComponents(), i % mb->GetNumberOfComponents())));
     }
     EXPECT_LE(worst, 5e-7) << name;
     double angle = 0, distance = 0;
@@ -136,8 +137,7 @@ TEST(MocapBVHWriter, EditedPosesAreSolvedInEachJointsOwnOrder)
     mocap::TakeView v;
     std::string error;
     ASSERT_TRUE(v.Bind(edited, error));
-    const Eigen::Quaterniond turn(
-      Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()));
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()));
     for (vtkIdType f = 0; f < v.Frames(); ++f)
     {
       for (int j = 0; j < v.Joints(); ++j)
@@ -170,8 +170,8 @@ TEST(MocapBVHWriter, EditedPosesAreSolvedInEachJointsOwnOrder)
     {
       for (int c = 3; c < original->GetNumberOfComponents(); ++c)
       {
-        originalStep = std::max(originalStep,
-          std::fabs(original->GetComponent(f, c) - original->GetComponent(f - 1, c)));
+        originalStep = std::max(
+          originalStep, std::fabs(original->GetComponent(f, c) - original->GetComponent(f - 1, c)));
       }
     }
     EXPECT_LT(step, originalStep + 20.0) << name;
@@ -184,8 +184,8 @@ TEST(MocapBVHWriter, DefaultLayoutForATakeWithoutOne)
   auto in = Read(path);
   vtkNew<vtkPolyData> plain;
   plain->DeepCopy(in);
-  for (const char* name : { "BVH:Channels", "BVH:Offsets", "BVH:EndSite", "BVH:Motion",
-         "BVH:FrameTime" })
+  for (const char* name :
+       { "BVH:Channels", "BVH:Offsets", "BVH:EndSite", "BVH:Motion", "BVH:FrameTime" })
   {
     plain->GetFieldData()->RemoveArray(name);
   }
