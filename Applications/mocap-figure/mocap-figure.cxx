@@ -393,7 +393,9 @@ int MakeFigures(const std::vector<std::pair<std::string, std::string>>& work, co
         }
         catch (const std::exception& e)
         {
-          std::fprintf(stderr, "\nmocap-figure: %s\n", e.what());
+          // A new line first only when a progress bar may be on that line.
+          std::fprintf(stderr, "%smocap-figure: %s\n", ::isatty(STDERR_FILENO) ? "\n" : "",
+            e.what());
           status = '0';
         }
         std::fflush(stderr);

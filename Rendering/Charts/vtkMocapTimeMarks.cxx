@@ -68,8 +68,9 @@ bool vtkMocapTimeMarks::Paint(vtkContext2D* painter)
     painter->GetBrush()->SetColor(40, 110, 220, 70);
     painter->DrawRect(static_cast<float>(this->SelectionRange[0]), y0,
       static_cast<float>(this->SelectionRange[1] - this->SelectionRange[0]), y1 - y0);
-    painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
   }
+  // The painter's pen is shared: whatever drew before may have left it off.
+  painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
   for (const Event& e : this->Events)
   {
     const bool left = e.Context.rfind("Left", 0) == 0 || e.Context.rfind("left", 0) == 0;

@@ -71,9 +71,9 @@ vtkMocapStripPlot* vtkMocapIndexChart::GetStrip()
 
 bool vtkMocapIndexChart::SetIndex(vtkImageData* index)
 {
-  this->ClearPlots();
   if (!index)
   {
+    this->Strip->SetImage(nullptr);
     return false;
   }
   vtkFieldData* fd = index->GetFieldData();
@@ -93,6 +93,7 @@ bool vtkMocapIndexChart::SetIndex(vtkImageData* index)
     values->GetNumberOfTuples() != frames * rows)
   {
     vtkErrorMacro("input is not a motion index (no " << valueName << " and Colour arrays)");
+    this->Strip->SetImage(nullptr);
     return false;
   }
   std::vector<double> v(static_cast<std::size_t>(frames * rows));
@@ -123,10 +124,15 @@ bool vtkMocapIndexChart::SetIndex(vtkImageData* index)
   this->Span[1] = origin[0] + frames * spacing[0];
   this->Strip->SetImage(picture);
   this->Strip->SetRectangle(this->Span[0], this->Span[1], 0.0, rows);
-  this->AddPlot(this->Strip);
+  // The two plots are added once; a new index only changes them (re-adding plots to a
+  // vtkChartXY after ClearPlots left the chart blank).
+  if (this->GetNumberOfPlots() == 0)
+  {
+    this->AddPlot(this->Strip);
+    this->AddPlot(this->Marks);
+  }
   this->Marks->SetYMin(0.0);
   this->Marks->SetYMax(rows);
-  this->AddPlot(this->Marks);
 
   vtkAxis* left = this->GetAxis(vtkAxis::LEFT);
   vtkNew<vtkDoubleArray> ticks;

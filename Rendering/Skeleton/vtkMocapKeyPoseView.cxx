@@ -4,6 +4,7 @@
 #include "vtkMocapSkeletonView.h"
 #include "vtkMocapTake.h"
 
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -179,6 +180,19 @@ void vtkMocapKeyPoseView::Build(vtkRenderWindow* window, const double viewport[4
       in.Keep.push_back(ghost.Get());
     }
     view->PlaceCamera(renderer, this->CameraPreset, in.Take);
+    if (!in.Renderers.empty())
+    {
+      // One camera direction for the whole strip (the first pose's), each centred on its pose.
+      vtkCamera* first = in.Renderers.front()->GetActiveCamera();
+      vtkCamera* camera = renderer->GetActiveCamera();
+      double f0[3], p0[3], f[3];
+      first->GetFocalPoint(f0);
+      first->GetPosition(p0);
+      camera->GetFocalPoint(f);
+      camera->SetPosition(f[0] + p0[0] - f0[0], f[1] + p0[1] - f0[1], f[2] + p0[2] - f0[2]);
+      camera->SetViewUp(first->GetViewUp());
+      camera->SetParallelScale(first->GetParallelScale());
+    }
     // The frame actually shown, not the time asked for.
     const double shown = vtkMocapTake::GetFieldDouble(
       skeleton->GetOutput()->GetFieldData(), "Time", in.Times[i]);

@@ -13,7 +13,8 @@
  * "t = 1.25 s"; call it again after changing settings (it removes what it added before).
  *
  * Settings:
- * - CameraPreset (default Auto): Auto looks across the main direction of motion of the take's
+ * - CameraPreset (default Auto), found for the first pose and used for all (each centred on its
+ *   pose, one scale): Auto looks across the main direction of motion of the take's
  *   first joint (the root), from the body's right; when the root moves less than half the
  *   body's height, from the body's right side. Front, Side (from the right), Top (front up).
  * - Background (default white).

@@ -220,7 +220,10 @@ void vtkMocapSkeletonView::Update()
     }
   }
   const double height = in.Fitted ? in.Height : (hi > lo ? hi - lo : 1.0);
-  const double jointRadius = this->JointRadius > 0 ? this->JointRadius : 0.016 * height;
+  // Markers without bones are drawn smaller (1 %): a marker set is dense.
+  const bool hasBones = skeleton->GetNumberOfLines() > 0;
+  const double jointRadius =
+    this->JointRadius > 0 ? this->JointRadius : (hasBones ? 0.016 : 0.010) * height;
   const double boneRadius = this->BoneRadius > 0 ? this->BoneRadius : 0.008 * height;
 
   auto colourOf = [&](vtkIdType j, bool filled, unsigned char rgb[3]) {

@@ -16,7 +16,7 @@
  *
  * Settings:
  * - JointRadius, BoneRadius (length units; default 0 = 1.6 % and 0.8 % of the body's height,
- *   from FitToTake or else from the current skeleton).
+ *   from FitToTake or else from the current skeleton; 1 % for markers without bones).
  * - Opacity (default 1): e.g. 0.3 for a ghost of the original under a filled pose.
  * - Ghost (default false): draw everything in GhostColour (light grey) instead of sides.
  * - GroundVisibility (default true): a grid on the floor (the lowest point of the take along

@@ -22,3 +22,8 @@ add_test(NAME "Applications.TestMocapFigure"
 set_tests_properties("Applications.TestMocapFigure" PROPERTIES
   LABELS "app"
   ENVIRONMENT "MOCAP_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};MOCAP_DATA_DIR=${MOCAP_DATA_DIR};MOCAP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+add_test(NAME "Applications.TestMocapEditor"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMocapEditor.py")
+set_tests_properties("Applications.TestMocapEditor" PROPERTIES
+  LABELS "app"
+  ENVIRONMENT "MOCAP_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};MOCAP_DATA_DIR=${MOCAP_DATA_DIR};MOCAP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

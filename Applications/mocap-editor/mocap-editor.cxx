@@ -1,0 +1,671 @@
+// mocap-editor FILE: the motion editor of Kihira & Saitoh. A 3-D body view, the index strip as
+// timeline (cursor follows playback; drag on it to select), a time slider, and keys for cut,
+// copy, paste at the cursor, undo and redo through vtkMocapEditList, play/pause and save.
+// Recorded interaction (vtkInteractorEventRecorder) can be replayed with --play for tests.
+#include "MocapApplication.h"
+#include "MocapDisplay.h"
+#include "MocapSkeletonKernels.h"
+#include "MocapTakeIO.h"
+#include "vtkMocapBodyMap.h"
+#include "vtkMocapChartExport.h"
+#include "vtkMocapEditList.h"
+#include "vtkMocapIndexChart.h"
+#include "vtkMocapMotionIndex.h"
+#include "vtkMocapSkeleton.h"
+#include "vtkMocapSkeletonView.h"
+#include "vtkMocapTake.h"
+#include "vtkMocapTimeMarks.h"
+
+#include "vtkAxis.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkContextActor.h"
+#include "vtkContextScene.h"
+#include "vtkImageData.h"
+#include "vtkInteractorEventRecorder.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkProperty2D.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSliderRepresentation2D.h"
+#include "vtkSliderWidget.h"
+#include "vtkTable.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkTimerLog.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+const char* HelpText =
+  "keys\n"
+  "  space      play / pause\n"
+  "  Left Right previous / next frame (Shift: 1 s)\n"
+  "  Home End   first / last frame\n"
+  "  drag strip select a range; click strip: move the cursor\n"
+  "  x          cut the selection\n"
+  "  c          copy the selection\n"
+  "  v          paste the clipboard at the cursor\n"
+  "  f          fill the selection (gap filler: not available in this build)\n"
+  "  z / y      undo / redo\n"
+  "  s          save (never over the input unless --overwrite)\n"
+  "  p          screenshot (PNG beside the output)\n"
+  "  h          show / hide these keys\n"
+  "  q, Escape  quit\n"
+  "mouse elsewhere: rotate (left), pan (middle), zoom (wheel)";
+
+// The editor's state and its pieces, shared by the interactor style and main.
+struct Editor
+{
+  std::string Input, Output, Format;
+  bool Overwrite = false;
+  int Width = 1280, Height = 800;
+  vtkNew<vtkMocapEditList> Edits;
+  vtkSmartPointer<vtkPolyData> Take;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Scene3D, Overlay;
+  vtkNew<vtkContextActor> ChartActor;
+  vtkNew<vtkMocapIndexChart> Strip;
+  vtkNew<vtkMocapMotionIndex> Index;
+  vtkNew<vtkMocapBodyMap> Map;
+  vtkNew<vtkMocapSkeleton> Skeleton;
+  vtkNew<vtkMocapSkeletonView> View;
+  vtkNew<vtkTextActor> Status, Help, Message;
+  vtkNew<vtkSliderRepresentation2D> SliderRep;
+  vtkNew<vtkSliderWidget> Slider;
+  bool HasIndex = false;
+  double Time = 0.0;
+  double Selection[2] = { 0.0, 0.0 };
+  bool Playing = false;
+  double PlayClock = 0.0;
+  int Saves = 0;
+
+  // The strip's plot area in pixels (see the layout in Build).
+  double StripX0() const { return 110.0; }
+  double StripX1() const { return this->Width - 170.0; }
+  double StripY0() const { return 0.13 * this->Height; }
+  double StripY1() const { return 0.35 * this->Height; }
+
+  vtkIdType Frames() const { return vtkMocapTake::GetNumberOfFrames(this->Take); }
+  double Rate() const { return std::max(1e-9, vtkMocapTake::GetFrameRate(this->Take)); }
+  double Start() const { return vtkMocapTake::GetStartTime(this->Take); }
+  double End() const { return this->Start() + (this->Frames() - 1) / this->Rate(); }
+  vtkIdType FrameAt(double t) const
+  {
+    return mocap::skeleton::FrameAtTime(t, this->Start(), this->Rate(), this->Frames());
+  }
+
+  double TimeAtX(double x) const
+  {
+    const double span0 = this->Start(), span1 = this->Start() + this->Frames() / this->Rate();
+    const double u = (x - this->StripX0()) / (this->StripX1() - this->StripX0());
+    return std::min(this->End(), std::max(this->Start(), span0 + u * (span1 - span0)));
+  }
+  bool InStrip(int x, int y) const
+  {
+    return x >= this->StripX0() - 4 && x <= this->StripX1() + 4 && y >= this->StripY0() &&
+      y <= this->StripY1();
+  }
+
+  void Say(const std::string& text)
+  {
+    this->Message->SetInput(text.c_str());
+    std::fprintf(stderr, "mocap-editor: %s\n", text.c_str());
+  }
+
+  // After an edit (or at the start): the take changed.
+  void TakeChanged()
+  {
+    this->Take = this->Edits->GetOutput();
+    this->Skeleton->SetInputData(this->Take);
+    this->View->FitToTake(this->Take);
+    this->HasIndex = false;
+    if (vtkMocapTake::GetNumberOfFrames(this->Take) > 0)
+    {
+      this->Index->SetInputData(this->Take);
+      this->Index->SetBodyMap(this->Map);
+      mocap::app::ClearVTKError();
+      this->Index->Update();
+      this->HasIndex = this->Index->GetOutput()->GetNumberOfPoints() > 0;
+      if (!this->HasIndex)
+      {
+        this->Say("no motion index: " + mocap::app::LastVTKError());
+      }
+    }
+    this->Strip->SetVisible(this->HasIndex);
+    if (this->HasIndex)
+    {
+      this->Strip->SetIndex(this->Index->GetOutput());
+      this->Strip->GetMarks()->SetEventsFromTake(this->Take->GetFieldData());
+    }
+    this->SliderRep->SetMinimumValue(this->Start());
+    this->SliderRep->SetMaximumValue(std::max(this->End(), this->Start() + 1e-6));
+    this->SetTime(this->Time);
+  }
+
+  void SetTime(double t)
+  {
+    this->Time = std::min(this->End(), std::max(this->Start(), t));
+    this->Skeleton->UpdateTimeStep(this->Time);
+    this->View->SetSkeleton(this->Skeleton->GetOutput());
+    this->View->Update();
+    this->Follow();
+    this->Strip->GetMarks()->SetCursorTime(this->Time);
+    this->Strip->GetMarks()->SetSelectionRange(this->Selection);
+    this->SliderRep->SetValue(this->Time);
+    this->UpdateStatus();
+  }
+
+  // Keep the body in view: move the camera with the body's centre, keep its direction.
+  void Follow()
+  {
+    vtkPolyData* s = this->Skeleton->GetOutput();
+    if (!s || s->GetNumberOfPoints() == 0)
+    {
+      return;
+    }
+    double c[3] = { 0, 0, 0 };
+    int n = 0;
+    for (vtkIdType j = 0; j < s->GetNumberOfPoints(); ++j)
+    {
+      double p[3];
+      s->GetPoint(j, p);
+      if (std::isfinite(p[0] + p[1] + p[2]))
+      {
+        c[0] += p[0];
+        c[1] += p[1];
+        c[2] += p[2];
+        ++n;
+      }
+    }
+    if (n == 0)
+    {
+      return;
+    }
+    double up[3];
+    this->View->GetUp(up);
+    const double floor = this->View->GetFloor(), height = this->View->GetBodyHeight();
+    for (double& v : c)
+    {
+      v /= n;
+    }
+    // Height fixed at the middle of the body so the floor does not bob.
+    const double along = c[0] * up[0] + c[1] * up[1] + c[2] * up[2];
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] += (floor + 0.5 * height - along) * up[k];
+    }
+    vtkCamera* camera = this->Scene3D->GetActiveCamera();
+    double f[3], p[3];
+    camera->GetFocalPoint(f);
+    camera->GetPosition(p);
+    camera->SetFocalPoint(c);
+    camera->SetPosition(p[0] + c[0] - f[0], p[1] + c[1] - f[1], p[2] + c[2] - f[2]);
+  }
+
+  void UpdateStatus()
+  {
+    char text[512];
+    const int steps = this->Edits->GetNumberOfSteps();
+    std::string last = steps > 0 ? this->Edits->GetStepText(steps - 1) : std::string("none");
+    std::snprintf(text, sizeof(text),
+      "t = %.3f s  frame %lld / %lld   selection %s   edits %d (undo z%s)   last: %s%s",
+      this->Time, static_cast<long long>(this->FrameAt(this->Time)),
+      static_cast<long long>(this->Frames()),
+      this->Selection[1] > this->Selection[0]
+        ? (std::to_string(this->Selection[0]).substr(0, 6) + "-" +
+            std::to_string(this->Selection[1]).substr(0, 6) + " s")
+            .c_str()
+        : "none",
+      steps, this->Edits->CanRedo() ? ", redo y" : "", last.c_str(),
+      this->Playing ? "   [playing]" : "");
+    this->Status->SetInput(text);
+  }
+
+  std::string SelectionRange() const
+  {
+    const vtkIdType f0 = this->FrameAt(this->Selection[0]);
+    const vtkIdType f1 = this->FrameAt(this->Selection[1]) + 1;
+    return std::to_string(f0) + ":" + std::to_string(f1);
+  }
+
+  void Edit(char key)
+  {
+    bool ok = false;
+    std::string what;
+    const bool selected = this->Selection[1] > this->Selection[0];
+    switch (key)
+    {
+      case 'x':
+      case 'c':
+        if (!selected)
+        {
+          this->Say("select a range on the strip first (drag on it)");
+          return;
+        }
+        what = (key == 'x' ? "cut " : "copy ") + this->SelectionRange();
+        ok = key == 'x' ? this->Edits->Cut(this->SelectionRange().c_str())
+                        : this->Edits->Copy(this->SelectionRange().c_str());
+        if (ok && key == 'x')
+        {
+          this->Time = this->Selection[0];
+          this->Selection[0] = this->Selection[1] = 0.0;
+        }
+        break;
+      case 'v':
+        what = "paste " + std::to_string(this->FrameAt(this->Time));
+        ok = this->Edits->Paste(std::to_string(this->FrameAt(this->Time)).c_str());
+        break;
+      case 'z':
+        what = "undo";
+        ok = this->Edits->Undo();
+        break;
+      case 'y':
+        what = "redo";
+        ok = this->Edits->Redo();
+        break;
+      case 'f':
+        this->Say("fill: the gap filler (vtkMocapGapFill) is not in this build");
+        return;
+      default:
+        return;
+    }
+    if (!ok)
+    {
+      const std::string why = this->Edits->GetLastError();
+      this->Say(what + ": " + (why.empty() ? std::string("nothing to do") : why));
+      return;
+    }
+    this->Say(what);
+    this->TakeChanged();
+  }
+
+  std::string SavePath() const
+  {
+    if (!this->Output.empty())
+    {
+      return this->Output;
+    }
+    const std::size_t dot = this->Input.rfind('.');
+    const std::string stem = dot == std::string::npos ? this->Input : this->Input.substr(0, dot);
+    const std::string ext = dot == std::string::npos ? "h5" : this->Input.substr(dot + 1);
+    return stem + "-edited." + ext;
+  }
+
+  bool Save()
+  {
+    const std::string path = this->SavePath();
+    if (path == this->Input && !this->Overwrite)
+    {
+      this->Say("not saving over the input " + path + " (start with --overwrite to allow it)");
+      return false;
+    }
+    mocap::app::LoadedTake out;
+    out.Take = this->Take;
+    out.Analog = this->Edits->GetAnalogOutput();
+    out.Format = this->Format;
+    std::string error;
+    if (!mocap::app::WriteTake(out, path, error))
+    {
+      this->Say("cannot save: " + error);
+      return false;
+    }
+    ++this->Saves;
+    this->Say("saved " + path + " (" + std::to_string(this->Frames()) + " frames)");
+    return true;
+  }
+};
+
+class EditorStyle : public vtkInteractorStyleTrackballCamera
+{
+public:
+  static EditorStyle* New();
+  vtkTypeMacro(EditorStyle, vtkInteractorStyleTrackballCamera);
+  Editor* E = nullptr;
+
+  void OnLeftButtonDown() override
+  {
+    int* p = this->Interactor->GetEventPosition();
+    if (this->E->HasIndex && this->E->InStrip(p[0], p[1]))
+    {
+      this->Dragging = true;
+      this->Anchor = this->E->TimeAtX(p[0]);
+      this->E->Selection[0] = this->E->Selection[1] = 0.0;
+      this->E->SetTime(this->Anchor);
+      this->Render();
+      return;
+    }
+    this->Superclass::OnLeftButtonDown();
+  }
+  void OnMouseMove() override
+  {
+    if (this->Dragging)
+    {
+      const double t = this->E->TimeAtX(this->Interactor->GetEventPosition()[0]);
+      this->E->Selection[0] = std::min(this->Anchor, t);
+      this->E->Selection[1] = std::max(this->Anchor, t);
+      this->E->SetTime(t);
+      this->Render();
+      return;
+    }
+    this->Superclass::OnMouseMove();
+  }
+  void OnLeftButtonUp() override
+  {
+    if (this->Dragging)
+    {
+      this->Dragging = false;
+      this->Render();
+      return;
+    }
+    this->Superclass::OnLeftButtonUp();
+  }
+  void OnChar() override
+  {
+    // Every key is the editor's (the trackball style's w/s/e/... would change the view).
+    const char key = this->Interactor->GetKeyCode();
+    const std::string sym = this->Interactor->GetKeySym() ? this->Interactor->GetKeySym() : "";
+    Editor& e = *this->E;
+    if (key == ' ' || sym == "space")
+    {
+      e.Playing = !e.Playing;
+      e.PlayClock = vtkTimerLog::GetUniversalTime();
+      if (e.Playing && e.Time >= e.End())
+      {
+        e.SetTime(e.Start());
+      }
+      e.UpdateStatus();
+    }
+    else if (sym == "Left" || sym == "Right")
+    {
+      const double step = this->Interactor->GetShiftKey() ? 1.0 : 1.0 / e.Rate();
+      e.SetTime(e.Time + (sym == "Left" ? -step : step));
+    }
+    else if (sym == "Home" || sym == "End")
+    {
+      e.SetTime(sym == "Home" ? e.Start() : e.End());
+    }
+    else if (key == 'x' || key == 'c' || key == 'v' || key == 'z' || key == 'y' || key == 'f')
+    {
+      e.Edit(key);
+    }
+    else if (key == 's')
+    {
+      e.Save();
+    }
+    else if (key == 'p')
+    {
+      const std::string shot = e.SavePath() + ".png";
+      const std::string error = vtkMocapChartExport::Write(e.Window, shot);
+      e.Say(error.empty() ? "screenshot " + shot : error);
+    }
+    else if (key == 'h')
+    {
+      e.Help->SetVisibility(!e.Help->GetVisibility());
+    }
+    else if (key == 'q' || sym == "Escape")
+    {
+      this->Interactor->TerminateApp();
+      return;
+    }
+    this->Render();
+  }
+  void OnKeyPress() override {}
+  void OnTimer() override
+  {
+    Editor& e = *this->E;
+    if (!e.Playing)
+    {
+      return;
+    }
+    const double now = vtkTimerLog::GetUniversalTime();
+    double t = e.Time + (now - e.PlayClock);
+    e.PlayClock = now;
+    if (t >= e.End())
+    {
+      t = e.End();
+      e.Playing = false;
+    }
+    e.SetTime(t);
+    this->Render();
+  }
+  void Render() { this->Interactor->Render(); }
+
+private:
+  bool Dragging = false;
+  double Anchor = 0.0;
+};
+vtkStandardNewMacro(EditorStyle);
+
+void Build(Editor& e)
+{
+  const int W = e.Width, H = e.Height;
+  e.Window->SetSize(W, H);
+  e.Window->SetWindowName(("mocap-editor " + e.Input).c_str());
+  e.Window->SetMultiSamples(0);
+  e.Overlay->SetBackground(1, 1, 1);
+  e.Overlay->SetViewport(0, 0, 1, 0.4);
+  e.Overlay->AddActor(e.ChartActor);
+  e.ChartActor->GetScene()->SetRenderer(e.Overlay);
+  e.Scene3D->SetBackground(1, 1, 1);
+  e.Scene3D->SetViewport(0, 0.4, 1, 1);
+  e.Window->AddRenderer(e.Overlay);
+  e.Window->AddRenderer(e.Scene3D);
+  e.View->AddToRenderer(e.Scene3D);
+
+  e.Strip->SetTargetWidth(static_cast<int>(e.StripX1() - e.StripX0()));
+  e.Strip->SetTitle("motion index (drag to select)");
+  // The overlay renderer is the lower 40 % of the window: scene pixels are window pixels.
+  e.Strip->LayOut(static_cast<float>(e.StripX0()), static_cast<float>(e.StripY0()),
+    static_cast<float>(e.StripX1() - e.StripX0()), static_cast<float>(e.StripY1() - e.StripY0()));
+  e.ChartActor->GetScene()->AddItem(e.Strip);
+
+  e.Status->GetTextProperty()->SetFontSize(14);
+  e.Status->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  e.Status->SetDisplayPosition(10, 8);
+  e.Overlay->AddActor2D(e.Status);
+  e.Message->GetTextProperty()->SetFontSize(14);
+  e.Message->GetTextProperty()->SetColor(0.55, 0.0, 0.0);
+  e.Message->SetDisplayPosition(10, static_cast<int>(0.4 * H) - 22);
+  e.Overlay->AddActor2D(e.Message);
+  e.Help->SetInput(HelpText);
+  e.Help->GetTextProperty()->SetFontSize(14);
+  e.Help->GetTextProperty()->SetFontFamilyToCourier();
+  e.Help->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  e.Help->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 0.85);
+  e.Help->GetTextProperty()->SetBackgroundOpacity(0.9);
+  e.Help->GetTextProperty()->SetVerticalJustificationToTop();
+  e.Help->SetDisplayPosition(10, H - 10);
+  e.Help->VisibilityOff();
+  e.Scene3D->AddActor2D(e.Help);
+  vtkNew<vtkTextActor> hint;
+  hint->SetInput("h: keys");
+  hint->GetTextProperty()->SetFontSize(13);
+  hint->GetTextProperty()->SetColor(0.4, 0.4, 0.4);
+  hint->SetDisplayPosition(W - 80, H - 24);
+  e.Scene3D->AddActor2D(hint);
+
+  e.SliderRep->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+  e.SliderRep->GetPoint1Coordinate()->SetValue(0.086, 0.07);
+  e.SliderRep->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+  e.SliderRep->GetPoint2Coordinate()->SetValue(0.867, 0.07);
+  e.SliderRep->SetSliderLength(0.015);
+  e.SliderRep->SetSliderWidth(0.025);
+  e.SliderRep->SetTubeWidth(0.006);
+  e.SliderRep->SetEndCapLength(0.005);
+  e.SliderRep->ShowSliderLabelOff();
+  e.SliderRep->GetTubeProperty()->SetColor(0.6, 0.6, 0.6);
+  e.SliderRep->GetSliderProperty()->SetColor(0.67, 0.0, 0.0);
+  e.SliderRep->GetCapProperty()->SetColor(0.4, 0.4, 0.4);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App cli("The motion editor: a 3-D body view, the motion index strip as a timeline (drag "
+               "to select, the cursor follows playback), a time slider, keys for cut, copy, "
+               "paste at the cursor, undo, redo, play and save; h shows the keys.",
+    "mocap-editor");
+  Editor e;
+  std::string size = "1280x800", play, screenshot, bodyMap;
+  mocap::app::ReadOptions options;
+  bool quit = false;
+  int scrub = 0;
+  cli.add_option("FILE", e.Input, "the take to edit (.bvh, .c3d, .trc, .h5, ...)")->required();
+  cli.add_option("-o,--output", e.Output,
+    "where s saves (default FILE's name with -edited before the extension)");
+  cli.add_flag("--overwrite", e.Overwrite, "allow s to save over FILE itself");
+  cli.add_option("--size", size, "window size WIDTHxHEIGHT (default 1280x800)");
+  cli.add_option("--play", play,
+    "replay recorded interaction (a vtkInteractorEventRecorder log), then exit");
+  cli.add_option("--screenshot", screenshot, "with --play: write the window as PNG at the end");
+  cli.add_flag("--quit", quit, "open, draw once and exit (for timing)");
+  cli.add_option("--scrub", scrub,
+    "with --quit: then draw this many times spread over the take and report frames per second")
+    ->check(CLI::Range(0, 1000000));
+  cli.add_option("--body-map", bodyMap, "a JSON body map for the index");
+  cli.add_option("--file-units", options.FileUnits, "the length unit of a BVH file");
+  return mocap::app::Run(cli, argc, argv, [&] {
+    {
+      int w = 0, h = 0;
+      char x = 0;
+      std::istringstream in(size);
+      if (!(in >> w >> x >> h) || w < 400 || h < 300 || w > 8192 || h > 8192)
+      {
+        throw mocap::app::UsageError("--size must be WIDTHxHEIGHT, at least 400x300: " + size);
+      }
+      e.Width = w;
+      e.Height = h;
+    }
+    if (!e.Output.empty() && e.Output == e.Input && !e.Overwrite)
+    {
+      throw mocap::app::UsageError("-o is the input file; add --overwrite to save over it");
+    }
+    if (!e.Output.empty() && mocap::app::Extension(e.Output).empty())
+    {
+      throw mocap::app::UsageError("-o needs an extension (.bvh, .c3d, .trc, .h5, .csv)");
+    }
+    std::string playText;
+    if (!play.empty())
+    {
+      std::ifstream in(play);
+      if (!in)
+      {
+        throw mocap::app::InputError("cannot read the event log " + play);
+      }
+      std::stringstream all;
+      all << in.rdbuf();
+      playText = all.str();
+    }
+    const auto opened = std::chrono::steady_clock::now();
+    mocap::app::LoadedTake loaded;
+    std::string error;
+    vtkNew<mocap::app::TerminalProgress> progress;
+    progress->SetLabel("reading");
+    const bool ok = mocap::app::ReadTake(e.Input, options, loaded, error, progress);
+    progress->Finish();
+    if (!ok)
+    {
+      throw mocap::app::InputError(error);
+    }
+    if (!bodyMap.empty() && !e.Map->ReadJSONFile(bodyMap.c_str()))
+    {
+      throw mocap::app::InputError(mocap::app::LastVTKError());
+    }
+    e.Format = loaded.Format;
+    if (!e.Edits->SetSource(loaded.Take, loaded.Analog))
+    {
+      throw mocap::app::InputError(e.Input + ": " + e.Edits->GetLastError());
+    }
+    // Headless replays and timing runs may start a private X server; a session needs one.
+    const bool batch = !play.empty() || quit;
+    const std::string display = mocap::app::EnsureDisplay(batch, e.Width, e.Height);
+    if (!display.empty())
+    {
+      throw mocap::app::InputError(display);
+    }
+    e.Window->SetOffScreenRendering(batch ? 1 : 0);
+    Build(e);
+    e.Take = e.Edits->GetOutput();
+    e.Time = vtkMocapTake::GetStartTime(e.Take);
+    e.TakeChanged();
+    e.View->PlaceCamera(e.Scene3D, 0, e.Take, 0.9);
+    e.SetTime(e.Time);
+    if (!e.HasIndex)
+    {
+      e.Say("no motion index for this take (no body map casts its joints; --body-map FILE)");
+    }
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    interactor->SetRenderWindow(e.Window);
+    vtkNew<EditorStyle> style;
+    style->E = &e;
+    interactor->SetInteractorStyle(style);
+    interactor->Initialize();
+    e.Slider->SetInteractor(interactor);
+    e.Slider->SetRepresentation(e.SliderRep);
+    e.Slider->SetAnimationModeToJump();
+    e.Slider->EnabledOn();
+    vtkNew<vtkCallbackCommand> onSlide;
+    onSlide->SetClientData(&e);
+    onSlide->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+      auto* editor = static_cast<Editor*>(data);
+      editor->SetTime(editor->SliderRep->GetValue());
+    });
+    e.Slider->AddObserver(vtkCommand::InteractionEvent, onSlide);
+    e.Window->Render();
+    const double openSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - opened).count();
+    if (quit)
+    {
+      std::printf("opened %s (%lld frames) in %.3f s\n", e.Input.c_str(),
+        static_cast<long long>(e.Frames()), openSeconds);
+      if (scrub > 0)
+      {
+        // What a drag along the slider does: a new time, the skeleton, the cursor, a render.
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int i = 0; i < scrub; ++i)
+        {
+          e.SetTime(e.Start() + (e.End() - e.Start()) * (i + 0.5) / scrub);
+          e.Window->Render();
+        }
+        const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("scrubbed %d times in %.3f s: %.1f frames per second\n", scrub, seconds,
+          scrub / seconds);
+      }
+      return;
+    }
+    if (batch)
+    {
+      vtkNew<vtkInteractorEventRecorder> recorder;
+      recorder->SetInteractor(interactor);
+      recorder->ReadFromInputStringOn();
+      recorder->SetInputString(playText.c_str());
+      recorder->Play();
+      e.Window->Render();
+      if (!screenshot.empty())
+      {
+        const std::string why = vtkMocapChartExport::Write(e.Window, screenshot);
+        if (!why.empty())
+        {
+          throw mocap::app::InputError(why);
+        }
+      }
+      std::printf("edits %d, saves %d, frames %lld\n", e.Edits->GetNumberOfSteps(), e.Saves,
+        static_cast<long long>(e.Frames()));
+      return;
+    }
+    interactor->CreateRepeatingTimer(33);
+    interactor->Start();
+  });
+}

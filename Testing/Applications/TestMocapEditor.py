@@ -1,0 +1,127 @@
+"""mocap-editor driven by recorded interaction (vtkInteractorEventRecorder), headless: a drag
+on the index strip, a cut, a second cut, an undo, a save; then the saved take and a screenshot
+are checked against the input."""
+import csv
+import hashlib
+import os
+import struct
+import subprocess
+import tempfile
+import unittest
+
+BIN = os.environ["MOCAP_BIN_DIR"]
+SOURCE = os.environ["MOCAP_SOURCE_DIR"]
+EDITOR = os.path.join(BIN, "mocap-editor")
+SAMPLE = os.path.join(SOURCE, "Data", "01_01.bvh")
+W, H = 1000, 700
+FRAMES, RATE = 2752, 120.0
+
+
+def x_of(t):
+    """The strip's plot area spans x = 110 .. W - 170 over the take's frames."""
+    return int(round(110 + t / (FRAMES / RATE) * (W - 280)))
+
+
+Y = int(0.24 * H)  # the middle of the strip (0.13 H .. 0.35 H)
+
+
+def drag(t0, t1):
+    return [f"LeftButtonPressEvent {x_of(t0)} {Y} 0 0 0 0 0",
+            f"MouseMoveEvent {x_of((t0 + t1) / 2)} {Y} 0 0 0 0 0",
+            f"MouseMoveEvent {x_of(t1)} {Y} 0 0 0 0 0",
+            f"LeftButtonReleaseEvent {x_of(t1)} {Y} 0 0 0 0 0"]
+
+
+def key(k):
+    return f"CharEvent 0 0 0 0 {ord(k)} 1 {k}"
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+class MocapEditor(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="mocap-editor-")
+        self.env = dict(os.environ)
+        self.env.pop("DISPLAY", None)  # headless: the editor starts its own Xvfb to replay
+
+    def run_editor(self, events, *extra):
+        log = os.path.join(self.dir, "events.log")
+        with open(log, "w") as f:
+            # Stream version 1.0 (no version line): ctrl and shift are two fields.
+            f.write("# mocap-editor test events\n" + "\n".join(events) + "\n")
+        return subprocess.run([EDITOR, SAMPLE, "--size", f"{W}x{H}", "--play", log] +
+                              list(extra), capture_output=True, text=True, env=self.env,
+                              timeout=600)
+
+    def test_drag_cut_undo_save(self):
+        out = os.path.join(self.dir, "edited.bvh")
+        shot = os.path.join(self.dir, "shot.png")
+        events = drag(5.0, 7.0) + [key("x")] + drag(10.0, 11.0) + [key("x"), key("z"),
+                                                                   key("s")]
+        r = self.run_editor(events, "-o", out, "--screenshot", shot)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # Two cuts, one undone: one step remains; one save.
+        self.assertIn("edits 1, saves 1", r.stdout, r.stdout + r.stderr)
+        frames = int(r.stdout.split("frames")[-1])
+        removed = FRAMES - frames
+        # 2 s at 120 Hz, to the strip's pixel (22.9 s over 720 px: 0.032 s, 4 frames).
+        self.assertTrue(240 - 10 <= removed <= 241 + 10, removed)
+        self.assertTrue(os.path.exists(out))
+        with open(shot, "rb") as f:
+            head = f.read(24)
+        self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n")
+        self.assertEqual(struct.unpack(">II", head[16:24]), (W, H))
+        self.assertGreater(os.path.getsize(shot), 20000)
+        # The saved take: frames after the seam are the input's frames shifted by the cut.
+        a = os.path.join(self.dir, "a.csv")
+        b = os.path.join(self.dir, "b.csv")
+        for src, dst in ((SAMPLE, a), (out, b)):
+            c = subprocess.run([os.path.join(BIN, "mocap-convert"), src, dst],
+                               capture_output=True, text=True)
+            self.assertEqual(c.returncode, 0, c.stderr)
+        ra, rb = rows(a), rows(b)
+        self.assertEqual(len(rb) - 1, frames)
+        # vtkMocapEditList moves the frames after a cut to continue from the root's position
+        # and heading, so compare what that keeps: the root's height and the distances from
+        # the root to the first joints (columns: frame, time, then x, y, z per joint).
+        def shape(row):
+            v = [float(x) for x in row[2:2 + 3 * 6]]
+            root = v[0:3]
+            dist = [sum((v[3 * j + k] - root[k]) ** 2 for k in range(3)) ** 0.5
+                    for j in range(1, 6)]
+            return [root[1]] + dist
+        after = 1 + 1200  # a frame well after the seam (about frame 600)
+        for x, y in zip(shape(rb[after]), shape(ra[after + removed])):
+            self.assertAlmostEqual(x, y, places=3)
+        # Before the seam (and its blend) nothing changed at all.
+        for column in range(2, 20):
+            self.assertAlmostEqual(float(rb[1 + 100][column]), float(ra[1 + 100][column]),
+                                   places=3)
+
+    def test_never_saves_over_the_input(self):
+        r = subprocess.run([EDITOR, SAMPLE, "-o", SAMPLE, "--play", "/dev/null"],
+                           capture_output=True, text=True, env=self.env, timeout=300)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--overwrite", r.stderr)
+
+    def test_help_overlay_changes_the_picture(self):
+        plain = os.path.join(self.dir, "plain.png")
+        helped = os.path.join(self.dir, "help.png")
+        self.assertEqual(self.run_editor([], "--screenshot", plain).returncode, 0)
+        self.assertEqual(self.run_editor([key("h")], "--screenshot", helped).returncode, 0)
+        with open(plain, "rb") as f1, open(helped, "rb") as f2:
+            self.assertNotEqual(hashlib.sha256(f1.read()).hexdigest(),
+                                hashlib.sha256(f2.read()).hexdigest())
+
+    def test_bad_file(self):
+        r = subprocess.run([EDITOR, os.path.join(self.dir, "none.bvh"), "--quit"],
+                           capture_output=True, text=True, env=self.env, timeout=120)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("none.bvh", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
