@@ -1,5 +1,6 @@
 add_library(MocapApplicationSupport STATIC
   MocapApplication.cxx
+  MocapOutputs.cxx
   MocapTakeIO.cxx)
 target_include_directories(MocapApplicationSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MocapApplicationSupport
@@ -13,7 +14,8 @@ target_link_libraries(MocapApplicationSupport
     VTK::IOCore
   PRIVATE
     MocapVTK::IOBVH
-    MocapVTK::IOCSV)
+    MocapVTK::IOCSV
+    VTK::IOImage)
 foreach (optional_module IN ITEMS IOHDF5 IOC3D IOTRC IOSensorTable)
   if (TARGET MocapVTK::${optional_module})
     target_link_libraries(MocapApplicationSupport PRIVATE MocapVTK::${optional_module})

@@ -17,6 +17,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkErrorCode.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkWriter.h"
 
@@ -147,6 +148,15 @@ std::string Join(const std::vector<std::string>& items)
 }
 } // namespace
 
+void AddReadOptions(CLI::App& cli, ReadOptions& options)
+{
+  cli.add_option("--units", options.LengthUnit, "convert lengths to this unit (mm, cm, m)");
+  cli.add_option("--file-units", options.FileUnits,
+    "the length unit of a BVH file, which does not record it (mm, cm, m, in, ft)");
+  cli.add_option("--take", options.TakeName,
+    "the take to read from a file that holds several (.h5; default: the first)");
+}
+
 std::string Extension(const std::string& path)
 {
   const std::size_t slash = path.find_last_of('/');
@@ -203,6 +213,12 @@ bool ReadTake(const std::string& path, const ReadOptions& options, LoadedTake& r
     error = path + ": is a directory, not a file";
     return false;
   }
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    // a named pipe would block the reader, a device would never end
+    error = path + ": is not a regular file (a pipe, device or socket); not read";
+    return false;
+  }
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkAlgorithm> reader = MakeReader(extension, path, options, result.Format);
   if (!reader)
@@ -226,6 +242,15 @@ bool ReadTake(const std::string& path, const ReadOptions& options, LoadedTake& r
   if (reader->GetNumberOfOutputPorts() > 1)
   {
     result.Analog = vtkTable::SafeDownCast(reader->GetOutputDataObject(1));
+  }
+  if (auto* h5 = vtkMocapHDF5Reader::SafeDownCast(reader))
+  {
+    vtkStringArray* names = h5->GetTakeNames();
+    for (vtkIdType i = 0; names && i < names->GetNumberOfValues(); ++i)
+    {
+      result.TakeNames.push_back(names->GetValue(i));
+    }
+    result.TakeName = h5->GetCurrentTakeName();
   }
   // Readers that know their units convert while reading; for the others (a take file that
   // already says its unit), convert here.

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI
+{
+class App;
+}
 class vtkCommand;
 class vtkPolyData;
 class vtkTable;
@@ -33,7 +37,18 @@ struct LoadedTake
   vtkSmartPointer<vtkTable> Analog;
   /// Short format name, e.g. "BVH", "C3D", "HDF5".
   std::string Format;
+  /// Every take the file holds, in order, for formats that hold several (HDF5); else empty.
+  std::vector<std::string> TakeNames;
+  /// The name of the take that was read, for those formats.
+  std::string TakeName;
 };
+
+/**
+ * Declare the reading options every program that reads a take shares, bound to `options`:
+ * `--units` (convert lengths), `--file-units` (the unit of a BVH file) and `--take` (which take
+ * of a multi-take .h5). Call it once per program instead of declaring them again.
+ */
+void AddReadOptions(CLI::App& cli, ReadOptions& options);
 
 /// Lower-case extension of `path` without the dot ("bvh"); "" when there is none.
 std::string Extension(const std::string& path);

@@ -1,14 +1,14 @@
 // mocap-convert IN OUT: a take from one format to another, chosen by OUT's extension.
 #include "MocapApplication.h"
+#include "MocapOutputs.h"
 #include "MocapTakeIO.h"
 
-#include <filesystem>
-#include <iostream>
+#include <algorithm>
 
 int main(int argc, char** argv)
 {
   CLI::App cli("Convert a take between formats; OUT's extension chooses the format (.h5 the "
-               "native file, .csv a table with one row per frame, ...).",
+               "native file, .csv a sensor table with one row per frame, ...).",
     "mocap-convert");
   std::string input;
   std::string output;
@@ -16,10 +16,7 @@ int main(int argc, char** argv)
   mocap::app::ReadOptions options;
   cli.add_option("IN", input, "the take to read")->required();
   cli.add_option("OUT", output, "the file to write (replaced atomically)")->required();
-  cli.add_option("--units", options.LengthUnit, "convert lengths to this unit (mm, cm, m)");
-  cli.add_option("--file-units", options.FileUnits,
-    "the length unit of a BVH file, which does not record it (mm, cm, m, in, ft)");
-  cli.add_option("--take", options.TakeName, "the take to read from a file that holds several");
+  mocap::app::AddReadOptions(cli, options);
   cli.add_flag("--overwrite-input", overwriteInput,
     "allow OUT to be the same file as IN (it is replaced only after a complete write)");
   return mocap::app::Run(cli, argc, argv, [&] {
@@ -36,8 +33,7 @@ int main(int argc, char** argv)
         output + ": cannot write '" + mocap::app::Extension(output) + "' files (writable: " +
         known + ")");
     }
-    std::error_code ec;
-    if (!overwriteInput && std::filesystem::equivalent(input, output, ec))
+    if (!overwriteInput && mocap::app::SameFile(input, output))
     {
       throw mocap::app::UsageError(output + ": is the input file; refusing to overwrite it "
                                             "(give --overwrite-input to allow that)");

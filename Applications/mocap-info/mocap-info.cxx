@@ -15,11 +15,86 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 
 namespace
 {
+// `text` with every byte that is not part of a well-formed UTF-8 sequence (overlong forms,
+// surrogates and code points above U+10FFFF included) written as the four characters \xHH, so
+// that a Latin-1 file or joint name never makes the JSON output fail (issue 8).
+std::string EscapeInvalidUTF8(const std::string& text)
+{
+  std::string out;
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;)
+  {
+    const unsigned char c = s[i];
+    std::size_t length = 0;
+    unsigned long code = 0;
+    if (c < 0x80)
+    {
+      length = 1;
+      code = c;
+    }
+    else if (c >= 0xC2 && c <= 0xDF)
+    {
+      length = 2;
+      code = c & 0x1F;
+    }
+    else if (c >= 0xE0 && c <= 0xEF)
+    {
+      length = 3;
+      code = c & 0x0F;
+    }
+    else if (c >= 0xF0 && c <= 0xF4)
+    {
+      length = 4;
+      code = c & 0x07;
+    }
+    bool valid = length > 0 && i + length <= n;
+    for (std::size_t k = 1; valid && k < length; ++k)
+    {
+      valid = (s[i + k] & 0xC0) == 0x80;
+      code = (code << 6) | (s[i + k] & 0x3F);
+    }
+    valid = valid &&
+      !(length == 3 && (code < 0x800 || (code >= 0xD800 && code <= 0xDFFF))) &&
+      !(length == 4 && (code < 0x10000 || code > 0x10FFFF));
+    if (valid)
+    {
+      out.append(text, i, length);
+      i += length;
+    }
+    else
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\x%02X", c);
+      out += escaped;
+      ++i;
+    }
+  }
+  return out;
+}
+
+// Every string in `j` (values, not keys: those are ours) made valid UTF-8.
+void EscapeStrings(nlohmann::json& j)
+{
+  if (j.is_string())
+  {
+    j = EscapeInvalidUTF8(j.get<std::string>());
+  }
+  else if (j.is_structured())
+  {
+    for (auto& item : j)
+    {
+      EscapeStrings(item);
+    }
+  }
+}
+
 // Events where a reader keeps them: string array EventLabels and numeric EventTimes (seconds).
 nlohmann::json Events(vtkPolyData* take)
 {
@@ -91,6 +166,11 @@ nlohmann::json Summary(const std::string& path, const mocap::app::LoadedTake& lo
   {
     j["events"] = events;
   }
+  if (!loaded.TakeNames.empty())
+  {
+    j["take"] = loaded.TakeName;
+    j["takes"] = loaded.TakeNames;
+  }
   return j;
 }
 
@@ -108,6 +188,16 @@ void PrintText(const nlohmann::json& j)
   const long long samples = frames * static_cast<long long>(j["joints"].size());
   line("file", j["file"]);
   line("format", j["format"]);
+  if (j.contains("takes"))
+  {
+    std::string all;
+    for (const auto& name : j["takes"])
+    {
+      all += (all.empty() ? "" : ", ") + name.get<std::string>();
+    }
+    line("takes", std::to_string(j["takes"].size()) + ": " + all);
+    line("take shown", j["take"].get<std::string>() + " (choose another with --take NAME)");
+  }
   line("frames", std::to_string(frames));
   line("frame rate", number(j["frame_rate"]) + " Hz");
   line("duration", number(j["duration"]) + " s");
@@ -165,10 +255,7 @@ int main(int argc, char** argv)
   mocap::app::ReadOptions options;
   cli.add_option("FILE", path, "the take to describe (.bvh, .h5, ...)")->required();
   cli.add_flag("--json", json, "print one JSON object instead of text");
-  cli.add_option("--units", options.LengthUnit, "convert lengths to this unit (mm, cm, m)");
-  cli.add_option("--file-units", options.FileUnits,
-    "the length unit of a BVH file, which does not record it (mm, cm, m, in, ft)");
-  cli.add_option("--take", options.TakeName, "the take to read from a file that holds several");
+  mocap::app::AddReadOptions(cli, options);
   return mocap::app::Run(cli, argc, argv, [&] {
     mocap::app::LoadedTake loaded;
     std::string error;
@@ -180,9 +267,10 @@ int main(int argc, char** argv)
     {
       throw mocap::app::InputError(error);
     }
-    const nlohmann::json summary = Summary(path, loaded);
+    nlohmann::json summary = Summary(path, loaded);
     if (json)
     {
+      EscapeStrings(summary);
       std::cout << summary.dump(2) << "\n";
     }
     else

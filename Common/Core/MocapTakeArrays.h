@@ -19,6 +19,9 @@ constexpr const char* Units = "Units";               // string, 1 value: length 
 constexpr const char* UpAxis = "UpAxis";             // string, 1 value: "X", "Y" or "Z"
 constexpr const char* SourceFormat = "SourceFormat"; // string, 1 value, e.g. "BVH"
 constexpr const char* SourceFile = "SourceFile";     // string, 1 value: the file it was read from
+// optional per-frame field data (F tuples), where the file had them
+constexpr const char* FrameTimes = "FrameTimes";     // double: each frame's own time, seconds
+constexpr const char* FrameNumbers = "FrameNumbers"; // double: each frame's number in the file
 } // namespace arrays
 
 // Values of the Valid array.

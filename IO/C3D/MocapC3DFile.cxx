@@ -1266,5 +1266,74 @@ void EncodeFloatFrame(const double* xyz, const float* residualWords, std::size_t
     PutF32(out, analog[i]);
   }
 }
+bool EncodeFloatData(const Layout& layout, double scale, const EncodeSource& source,
+  std::uint64_t headBytes,
+  const std::function<bool(const std::uint8_t* bytes, std::size_t size, std::string& error)>& sink,
+  const std::function<void(double fraction)>& progress, std::string& error)
+{
+  const std::size_t P = layout.Points;
+  const std::size_t C = layout.AnalogChannels;
+  const std::size_t S = layout.AnalogSamplesPerFrame;
+  const std::size_t F = source.Frames;
+  const std::size_t frameBytes = layout.FrameBytes;
+  if (source.Analog.size() != C || layout.AnalogScale.size() < C ||
+    layout.AnalogOffset.size() < C || frameBytes != 4 * (4 * P + S * C))
+  {
+    error = "internal error: the layout does not describe the data to encode";
+    return false;
+  }
+  const std::size_t chunk =
+    frameBytes > 0 ? std::max<std::size_t>(1, (std::size_t(4) << 20) / frameBytes) : 1;
+  std::vector<std::uint8_t> buffer(std::min(chunk, std::max<std::size_t>(F, 1)) * frameBytes);
+  std::vector<float> words(P);
+  std::vector<float> raw(C * S);
+  std::uint64_t written = headBytes;
+  for (std::size_t f0 = 0; f0 < F && frameBytes > 0; f0 += chunk)
+  {
+    const std::size_t n = std::min(chunk, F - f0);
+    for (std::size_t f = f0; f < f0 + n; ++f)
+    {
+      for (std::size_t j = 0; j < P; ++j)
+      {
+        const std::size_t k = f * P + j;
+        const double* p = source.Points + 3 * k;
+        if (!source.Valid[k] || !std::isfinite(p[0]) || !std::isfinite(p[1]) ||
+          !std::isfinite(p[2]))
+        {
+          words[j] = -1.0f;
+          continue;
+        }
+        const double r = source.Residuals ? source.Residuals[k] : 0.0;
+        words[j] =
+          static_cast<float>(r > 0 && std::isfinite(r) ? std::min(255.0, std::round(r / scale)) : 0);
+      }
+      for (std::size_t s = 0; s < S; ++s)
+      {
+        for (std::size_t c = 0; c < C; ++c)
+        {
+          const double v = source.Analog[c][f * S + s];
+          const double sc = layout.AnalogScale[c];
+          raw[s * C + c] =
+            static_cast<float>(sc != 0 ? v / sc + layout.AnalogOffset[c] : layout.AnalogOffset[c]);
+        }
+      }
+      EncodeFloatFrame(source.Points + 3 * f * P, words.data(), P, raw.data(), raw.size(),
+        buffer.data() + (f - f0) * frameBytes);
+    }
+    if (!sink(buffer.data(), n * frameBytes, error))
+    {
+      error += " (at byte " + std::to_string(written) + ")";
+      return false;
+    }
+    written += n * frameBytes;
+    if (progress)
+    {
+      progress(static_cast<double>(f0 + n) / static_cast<double>(F));
+    }
+  }
+  const std::size_t pad = static_cast<std::size_t>((BlockSize - written % BlockSize) % BlockSize);
+  const std::vector<std::uint8_t> zeros(pad, 0);
+  return pad == 0 || sink(zeros.data(), pad, error);
+}
 } // namespace c3d
 } // namespace mocap

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -222,6 +223,31 @@ MOCAPVTKIOC3D_EXPORT bool SerializeHeaderAndParameters(File& file, std::vector<s
 MOCAPVTKIOC3D_EXPORT void EncodeFloatFrame(const double* xyz, const float* residualWords,
                                            std::size_t points, const float* analog,
                                            std::size_t analogValues, std::uint8_t* out);
+
+/// What EncodeFloatData reads, all frame-major over `Frames` frames of `layout.Points` points:
+/// positions (3 per sample), valid flags (0 missing), residuals in units of |POINT:SCALE| (null:
+/// 0) and, per analog channel, Frames * S values in physical units.
+struct EncodeSource
+{
+  const double* Points = nullptr;
+  const std::uint8_t* Valid = nullptr;
+  const double* Residuals = nullptr;
+  std::vector<const double*> Analog;
+  std::size_t Frames = 0;
+};
+
+/**
+ * Encode the data section of an Intel float file whose parameters `layout` describes (points,
+ * analog channels and samples per frame, each channel's SCALE and OFFSET) and hand it to `sink`
+ * in pieces of whole frames (about 4 MB each), then the zeros that pad the file, whose first
+ * `headBytes` are the header and parameters, to whole 512-byte blocks. A sample that is missing
+ * or not finite is written as missing. `sink` returns false (with `error` set) to stop;
+ * `progress` (may be empty) gets the fraction done after each piece.
+ */
+MOCAPVTKIOC3D_EXPORT bool EncodeFloatData(const Layout& layout, double scale,
+  const EncodeSource& source, std::uint64_t headBytes,
+  const std::function<bool(const std::uint8_t* bytes, std::size_t size, std::string& error)>& sink,
+  const std::function<void(double fraction)>& progress, std::string& error);
 
 /// VAX F_floating (as stored, 4 bytes) to double, exactly.
 MOCAPVTKIOC3D_EXPORT double DecFloat(const std::uint8_t* bytes);

@@ -1,5 +1,6 @@
 #include "vtkMocapC3DWriter.h"
 
+#include "MocapAtomicFile.h"
 #include "MocapC3DFieldData.h"
 #include "MocapC3DFile.h"
 #include "MocapTakeArrays.h"
@@ -21,11 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <system_error>
-
-#include <unistd.h>
+#include <vector>
 
 vtkStandardNewMacro(vtkMocapC3DWriter);
 
@@ -425,89 +422,49 @@ bool vtkMocapC3DWriter::WriteFile(vtkPolyData* take, vtkTable* analog, std::stri
     return false;
   }
 
-  namespace fs = std::filesystem;
-  const std::string temp = this->FileName + ".part-" + std::to_string(::getpid());
-  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-  if (!out)
+  // Plain arrays for the encoder: the take's own where they are doubles, else a copy.
+  std::vector<std::vector<double>> copies;
+  auto asDoubles = [&copies](vtkDataArray* array) -> const double* {
+    if (array->GetDataType() == VTK_DOUBLE && array->HasStandardMemoryLayout())
+    {
+      return static_cast<const double*>(array->GetVoidPointer(0));
+    }
+    copies.emplace_back(static_cast<std::size_t>(array->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      copies.back()[static_cast<std::size_t>(i)] = array->GetTuple1(i);
+    }
+    return copies.back().data();
+  };
+  mocap::c3d::EncodeSource source;
+  source.Points = xyz;
+  source.Valid = valid;
+  source.Frames = F;
+  source.Residuals = residual ? asDoubles(residual) : nullptr;
+  for (vtkDataArray* column : columns)
+  {
+    source.Analog.push_back(asDoubles(column));
+  }
+
+  mocap::AtomicFile out;
+  if (!out.Open(this->FileName, error))
   {
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    error = "cannot create " + temp;
     return false;
   }
-  auto abandon = [&](const std::string& message) {
-    out.close();
-    std::error_code ec;
-    fs::remove(temp, ec);
-    error = message;
+  auto sink = [&out](const std::uint8_t* bytes, std::size_t size, std::string& why) {
+    return out.Write(bytes, size, why);
+  };
+  if (!out.Write(head.data(), head.size(), error) ||
+    !mocap::c3d::EncodeFloatData(layout, scale, source, head.size(), sink,
+      [this](double fraction) { this->UpdateProgress(fraction); }, error))
+  {
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
     return false;
-  };
-  out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
-
-  const std::size_t frameBytes = layout.FrameBytes;
-  const std::size_t chunk =
-    frameBytes > 0 ? std::max<std::size_t>(1, (4u << 20) / frameBytes) : 1;
-  std::vector<std::uint8_t> buffer(std::min(chunk, std::max<std::size_t>(F, 1)) * frameBytes);
-  std::vector<float> words(P);
-  std::vector<float> raw(C * S);
-  std::uint64_t written = head.size();
-  for (std::size_t f0 = 0; f0 < F && frameBytes > 0; f0 += chunk)
-  {
-    const std::size_t n = std::min(chunk, F - f0);
-    for (std::size_t f = f0; f < f0 + n; ++f)
-    {
-      for (std::size_t j = 0; j < P; ++j)
-      {
-        const std::size_t k = f * P + j;
-        const double* p = xyz + 3 * k;
-        if (!valid[k] || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-        {
-          words[j] = -1.0f;
-          continue;
-        }
-        const double r = residual ? residual->GetTuple1(static_cast<vtkIdType>(k)) : 0.0;
-        const double byte = r > 0 && std::isfinite(r) ? std::min(255.0, std::round(r / scale)) : 0;
-        words[j] = static_cast<float>(byte);
-      }
-      for (std::size_t s = 0; s < S; ++s)
-      {
-        for (std::size_t c = 0; c < C; ++c)
-        {
-          const double v = columns[c]->GetTuple1(static_cast<vtkIdType>(f * S + s));
-          const double sc = layout.AnalogScale[c];
-          raw[s * C + c] =
-            static_cast<float>(sc != 0 ? v / sc + layout.AnalogOffset[c] : layout.AnalogOffset[c]);
-        }
-      }
-      mocap::c3d::EncodeFloatFrame(xyz + 3 * f * P, words.data(), P, raw.data(), raw.size(),
-        buffer.data() + (f - f0) * frameBytes);
-    }
-    out.write(reinterpret_cast<const char*>(buffer.data()),
-      static_cast<std::streamsize>(n * frameBytes));
-    written += n * frameBytes;
-    if (!out)
-    {
-      return abandon("writing " + temp + " failed at byte " + std::to_string(written));
-    }
-    this->UpdateProgress(static_cast<double>(f0 + n) / static_cast<double>(F));
   }
-  // C3D files are whole 512-byte blocks.
-  const std::size_t pad = (mocap::c3d::BlockSize - written % mocap::c3d::BlockSize) %
-    mocap::c3d::BlockSize;
-  const std::vector<char> zeros(pad, 0);
-  out.write(zeros.data(), static_cast<std::streamsize>(pad));
-  out.close();
-  if (!out)
+  if (!out.Commit(error))
   {
-    return abandon("writing " + temp + " failed");
-  }
-  std::error_code ec;
-  fs::rename(temp, this->FileName, ec);
-  if (ec)
-  {
-    fs::remove(temp, ec);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    error = "cannot rename " + temp + " to the target: " + ec.message();
     return false;
   }
   return true;

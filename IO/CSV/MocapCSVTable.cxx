@@ -4,6 +4,7 @@
 #include "MocapTakeView.h"
 
 #include <charconv>
+#include <cmath>
 #include <vector>
 
 namespace mocap
@@ -12,22 +13,35 @@ namespace csv
 {
 namespace
 {
-// Appends ',' and the shortest round-trip text of v.
+// Appends the shortest round-trip text of v.
 void AppendNumber(std::string& line, double v)
 {
+  if (!std::isfinite(v))
+  {
+    line += v != v ? "nan" : (v > 0 ? "inf" : "-inf");
+    return;
+  }
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  line.push_back(',');
   line.append(buffer, result.ptr);
 }
 
-void AppendNumber(std::string& line, long long v)
+// Appends ',' and v.
+void AppendField(std::string& line, double v)
 {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  line.append(buffer, result.ptr);
+  line.push_back(',');
+  AppendNumber(line, v);
 }
 } // namespace
+
+const std::vector<std::string> NoNames;
+
+std::string Number(double value)
+{
+  std::string text;
+  AppendNumber(text, value);
+  return text;
+}
 
 std::string Field(const std::string& text)
 {
@@ -47,11 +61,26 @@ std::string Field(const std::string& text)
   return quoted + "\"";
 }
 
-bool WriteTable(const TakeView& take, std::ostream& out)
+bool WriteTable(const TakeView& take, const TableHeader& header, std::ostream& out)
 {
   const int joints = take.Joints();
-  std::string line = "frame,time";
-  for (const std::string& name : take.JointNames())
+  std::string line = "MocapSensorTable,1\nFrameRate,";
+  AppendNumber(line, take.FrameRate());
+  line += "\n";
+  if (!header.Units.empty())
+  {
+    line += "Units," + Field(header.Units) + "\n";
+  }
+  if (!header.UpAxis.empty())
+  {
+    line += "UpAxis," + Field(header.UpAxis) + "\n";
+  }
+  if (take.HasOrientation())
+  {
+    line += "Orientation,quaternion\n";
+  }
+  line += "frame,time";
+  for (const std::string& name : header.Positions ? take.JointNames() : NoNames)
   {
     for (const char* axis : { ".x", ".y", ".z" })
     {
@@ -73,9 +102,9 @@ bool WriteTable(const TakeView& take, std::ostream& out)
   for (vtkIdType f = 0; f < take.Frames() && out; ++f)
   {
     line.clear();
-    AppendNumber(line, static_cast<long long>(f));
-    AppendNumber(line, take.FrameTime(f));
-    for (int j = 0; j < joints; ++j)
+    AppendNumber(line, header.FrameNumbers ? header.FrameNumbers[f] : static_cast<double>(f));
+    AppendField(line, header.Times ? header.Times[f] : take.FrameTime(f));
+    for (int j = 0; j < (header.Positions ? joints : 0); ++j)
     {
       if (take.Valid(f, j) == Missing)
       {
@@ -83,9 +112,9 @@ bool WriteTable(const TakeView& take, std::ostream& out)
         continue;
       }
       const auto p = take.Position(f, j);
-      AppendNumber(line, p.x());
-      AppendNumber(line, p.y());
-      AppendNumber(line, p.z());
+      AppendField(line, p.x());
+      AppendField(line, p.y());
+      AppendField(line, p.z());
     }
     if (take.HasOrientation())
     {
@@ -99,7 +128,7 @@ bool WriteTable(const TakeView& take, std::ostream& out)
         }
         for (int c = 0; c < 4; ++c)
         {
-          AppendNumber(line, q[c]);
+          AppendField(line, q[c]);
         }
       }
     }

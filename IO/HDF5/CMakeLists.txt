@@ -2,7 +2,7 @@ set(classes
   vtkMocapHDF5Reader
   vtkMocapHDF5Writer)
 
-# The HDF5 kernel: plain buffers in and out, HDF5 errors turned into sentences, atomic files.
+# The HDF5 kernel: plain buffers in and out, HDF5 errors turned into sentences.
 set(nowrap_classes
   MocapHDF5File)
 

@@ -1,5 +1,7 @@
 #include "MocapHDF5File.h"
 
+#include "MocapAtomicFile.h"
+
 #include "MocapParallel.h"
 
 #include "vtkType.h"
@@ -1271,119 +1273,15 @@ bool ListTakes(Id file, std::vector<std::string>& names, std::string& error)
   }
   return ListLinks(takes.Get(), names, error);
 }
-
-AtomicFile::~AtomicFile()
-{
-  if (!this->Temporary.empty() && !this->Committed)
-  {
-    ::unlink(this->Temporary.c_str());
-  }
-}
-
-bool AtomicFile::Create(const std::string& target, std::string& error)
-{
-  namespace fs = std::filesystem;
-  this->Target = target;
-  const fs::path path(target);
-  if (path.filename().empty())
-  {
-    error = "the file name ends in a folder separator";
-    return false;
-  }
-  fs::path folder = path.parent_path();
-  if (folder.empty())
-  {
-    folder = ".";
-  }
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec))
-  {
-    error = "its folder " + Quote(folder.string()) + " does not exist";
-    return false;
-  }
-  if (fs::is_directory(path, ec))
-  {
-    error = "is a directory, not a file";
-    return false;
-  }
-  std::string pattern = (folder / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
-  std::vector<char> buffer(pattern.begin(), pattern.end());
-  buffer.push_back('\0');
-  const int fd = ::mkstemp(buffer.data());
-  if (fd < 0)
-  {
-    error =
-      "cannot create a temporary file in " + Quote(folder.string()) + ": " + std::strerror(errno);
-    return false;
-  }
-  ::close(fd);
-  this->Temporary = buffer.data();
-  return true;
-}
-
-namespace
-{
-std::atomic<bool> SyncEachCommit{ true };
-}
-
+// Kept for the take database's callers; the switch itself is mocap::AtomicFile's.
 void SetSyncOnCommit(bool sync)
 {
-  SyncEachCommit = sync;
+  mocap::AtomicFile::SetSyncOnCommit(sync);
 }
 
 bool GetSyncOnCommit()
 {
-  return SyncEachCommit;
-}
-
-bool AtomicFile::Commit(std::string& error)
-{
-  const bool sync = SyncEachCommit;
-  const int fd = ::open(this->Temporary.c_str(), O_RDONLY);
-  if (fd < 0 || (sync && ::fsync(fd) != 0))
-  {
-    error =
-      "cannot flush the temporary file " + Quote(this->Temporary) + ": " + std::strerror(errno);
-    if (fd >= 0)
-    {
-      ::close(fd);
-    }
-    return false;
-  }
-  ::close(fd);
-
-  // Give the new file the old one's permissions, or what a plain create would have given.
-  struct stat info;
-  mode_t mode = 0;
-  if (::stat(this->Target.c_str(), &info) == 0)
-  {
-    mode = info.st_mode & 07777;
-  }
-  else
-  {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = 0666 & ~mask;
-  }
-  ::chmod(this->Temporary.c_str(), mode);
-
-  if (std::rename(this->Temporary.c_str(), this->Target.c_str()) != 0)
-  {
-    error =
-      "cannot rename the temporary file over the target: " + std::string(std::strerror(errno));
-    return false;
-  }
-  this->Committed = true;
-  // Make the rename itself durable.
-  std::filesystem::path folder = std::filesystem::path(this->Target).parent_path();
-  const int dir =
-    sync ? ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY) : -1;
-  if (dir >= 0)
-  {
-    ::fsync(dir);
-    ::close(dir);
-  }
-  return true;
+  return mocap::AtomicFile::GetSyncOnCommit();
 }
 } // namespace hdf5
 } // namespace mocap

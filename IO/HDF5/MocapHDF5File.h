@@ -1,8 +1,8 @@
 // The HDF5 kernel behind vtkMocapHDF5Reader and vtkMocapHDF5Writer: plain buffers in and out,
 // no VTK pipeline. It owns HDF5 handles (RAII), keeps HDF5 from printing its error stack and
-// turns that stack into one sentence, checks every dataset's declared size against what the
-// file really stores before anything is allocated, and writes files atomically (a temporary
-// file beside the target, fsync, rename). The layout it serves is Documentation/HDF5Schema.md.
+// turns that stack into one sentence and checks every dataset's declared size against what the
+// file really stores before anything is allocated. Files are replaced atomically by the
+// writer through mocap::AtomicFile. The layout it serves is Documentation/HDF5Schema.md.
 #ifndef MocapHDF5File_h
 #define MocapHDF5File_h
 
@@ -233,37 +233,13 @@ MOCAPVTKIOHDF5_EXPORT Handle OpenTakeFile(
 MOCAPVTKIOHDF5_EXPORT bool ListTakes(Id file, std::vector<std::string>& names, std::string& error);
 
 /**
- * A file being written atomically: Create() makes an empty temporary file in the target's
- * folder, the caller creates the HDF5 file at TemporaryPath(), closes it, then Commit() fsyncs
- * it, gives it the target's permissions (or the umask's for a new file) and renames it over
- * the target. Destroying an uncommitted AtomicFile removes the temporary file, so a failure at
- * any point leaves the target as it was.
- */
-/**
- * Whether AtomicFile::Commit fsyncs the file and its folder (default true). A caller that
- * writes many files and then makes them all durable at once (the take database: one syncfs
- * before its catalog names them) turns it off around those writes; the rename stays atomic.
+ * Whether replacing a file (mocap::AtomicFile::Commit) fsyncs the file and its folder (default
+ * true). A caller that writes many files and then makes them all durable at once (the take
+ * database: one syncfs before its catalog names them) turns it off around those writes; the
+ * rename stays atomic. Forwards to mocap::AtomicFile::SetSyncOnCommit.
  */
 MOCAPVTKIOHDF5_EXPORT void SetSyncOnCommit(bool sync);
 MOCAPVTKIOHDF5_EXPORT bool GetSyncOnCommit();
-
-class MOCAPVTKIOHDF5_EXPORT AtomicFile
-{
-public:
-  AtomicFile() = default;
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  bool Create(const std::string& target, std::string& error);
-  const std::string& TemporaryPath() const { return this->Temporary; }
-  bool Commit(std::string& error);
-
-private:
-  std::string Target;
-  std::string Temporary;
-  bool Committed = false;
-};
 } // namespace hdf5
 } // namespace mocap
 

@@ -1,5 +1,6 @@
 #include "vtkMocapHDF5Writer.h"
 
+#include "MocapAtomicFile.h"
 #include "MocapHDF5File.h"
 #include "vtkMocapTake.h"
 
@@ -170,6 +171,49 @@ private:
   std::set<std::string> Used;
 };
 
+// The HDF5 file being written into the temporary: flushed, then closed, each checked; closed
+// (and so abandoned) on every other way out.
+class TemporaryFile
+{
+public:
+  explicit TemporaryFile(h5::Id id)
+    : Id(id)
+  {
+  }
+  ~TemporaryFile()
+  {
+    if (this->Id >= 0)
+    {
+      H5Fclose(this->Id);
+    }
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  bool Valid() const { return this->Id >= 0; }
+  h5::Id Get() const { return this->Id; }
+
+  bool Close(std::string& error)
+  {
+    if (H5Fflush(this->Id, H5F_SCOPE_LOCAL) < 0)
+    {
+      error = "cannot write the file: " + h5::ErrorScope::Message();
+      return false;
+    }
+    const h5::Id id = this->Id;
+    this->Id = -1;
+    if (H5Fclose(id) < 0)
+    {
+      error = "cannot close the temporary file: " + h5::ErrorScope::Message();
+      return false;
+    }
+    return true;
+  }
+
+private:
+  h5::Id Id = -1;
+};
+
 bool WriteAttributes(h5::Id group, vtkFieldData* fd, vtkDataSetAttributes* attributes,
   const h5::StorageOptions& options, std::string& error)
 {
@@ -323,16 +367,24 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
   const std::string name = this->TakeName;
   h5::ErrorScope quiet;
 
+  // Open the replacement first: in AddTake mode it holds the target's lock from before the
+  // old file is read until the rename, so two programs adding takes take turns (issue 8).
+  const bool adding = this->Mode == AddTake;
+  mocap::AtomicFile atomic;
+  if (!atomic.Open(target, error, adding ? mocap::AtomicFile::LockTarget : mocap::AtomicFile::NoLock))
+  {
+    return false;
+  }
+
   // In AddTake mode, the takes already in the target (kept in their order; the new take
   // takes the place of one of the same name, or goes last).
   h5::Handle oldFile;
   std::vector<std::string> oldTakes;
-  std::error_code ec;
-  if (this->Mode == AddTake && std::filesystem::exists(target, ec))
+  if (adding && atomic.TargetExisted())
   {
     std::string version;
     std::string why;
-    oldFile = h5::OpenTakeFile(target, version, why);
+    oldFile = h5::OpenTakeFile(atomic.Target(), version, why);
     if (!oldFile.Valid())
     {
       error = "cannot add a take to it: it " + why;
@@ -345,22 +397,20 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
     }
   }
 
-  h5::AtomicFile atomic;
-  if (!atomic.Create(target, error))
-  {
-    return false;
-  }
   h5::Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
   H5Pset_fclose_degree(fapl.Get(), H5F_CLOSE_STRONG);
+  // The temporary is private and already locked by AtomicFile (flock); HDF5's own flock on
+  // it would be refused.
+  H5Pset_file_locking(fapl.Get(), false, true);
   // The 1.8 file format: every piece of metadata carries a checksum, so a damaged file is
   // reported as such by HDF5 instead of being parsed (files stay readable by HDF5 >= 1.8).
   H5Pset_libver_bounds(fapl.Get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
   h5::Handle fcpl = h5::FileCreationList();
-  h5::Handle file(
+  TemporaryFile file(
     H5Fcreate(atomic.TemporaryPath().c_str(), H5F_ACC_TRUNC, fcpl.Get(), fapl.Get()));
   if (!file.Valid())
   {
-    error = "cannot create the temporary file '" + atomic.TemporaryPath() + "': " +
+    error = "cannot create the temporary file '" + atomic.TemporaryName() + "': " +
       h5::ErrorScope::Message();
     return false;
   }
@@ -476,9 +526,8 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
   oldFile.Reset();
   takes.Reset();
   root.Reset();
-  if (H5Fclose(file.Release()) < 0)
+  if (!file.Close(error))
   {
-    error = "cannot close the temporary file: " + h5::ErrorScope::Message();
     return false;
   }
   return atomic.Commit(error);

@@ -151,17 +151,10 @@ void vtkMocapTRCWriter::WriteData()
   this->UpdateProgress(0.8);
 
   // beside the target, then renamed over it: never a half-written file
-  const bool written = mocap::WriteAtomically(
+  const bool written = mocap::WriteStreamAtomically(
     target,
-    [&text](const std::string& temporary, std::string& why) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    [&text](std::ostream& out, std::string&) {
       out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      out.close();
-      if (!out)
-      {
-        why = "writing the file failed";
-        return false;
-      }
       return true;
     },
     error);

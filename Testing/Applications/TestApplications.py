@@ -84,7 +84,11 @@ class Convert(unittest.TestCase):
                 expected_q = bvh_reference.quaternions(rotations)
                 with open(out, newline="") as f:
                     rows = list(csv.reader(f))
-                header, body = rows[0], np.array(rows[1:], dtype=float)
+                # header lines (Documentation/CSV.md), then the column row
+                start = [r[0] for r in rows].index("frame")
+                self.assertEqual(rows[0], ["MocapSensorTable", "1"])
+                self.assertIn(["Orientation", "quaternion"], rows[:start])
+                header, body = rows[start], np.array(rows[start + 1:], dtype=float)
                 names = [j["name"] for j in joints]
                 self.assertEqual(header[:2], ["frame", "time"])
                 self.assertEqual(header[2:2 + 3 * len(names)],
@@ -114,6 +118,69 @@ class Convert(unittest.TestCase):
             self.assertIn("refusing to overwrite", r.stderr)
             with open(path) as f:
                 self.assertEqual(f.read(), "precious\n")
+
+
+    def test_csv_reads_back_with_units_rate_and_times(self):
+        # issue 8 item 11: an OpenSim TRC spanning 0-4.992 s (as its rows say), through CSV
+        # twice, keeps its times, rate, units and frame numbers; --units still works after.
+        trc = os.path.join(CORPUS, "opensim-core/OpenSim/Common/Test/std_walking2_markers.trc")
+        if not CORPUS or not os.path.exists(trc):
+            self.skipTest("corpus not available")
+        with tempfile.TemporaryDirectory() as folder:
+            first, second = os.path.join(folder, "a.csv"), os.path.join(folder, "b.csv")
+            self.assertEqual(run("mocap-convert", trc, first).returncode, 0)
+            r = run("mocap-convert", first, second)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(first, "rb") as a, open(second, "rb") as b:
+                self.assertEqual(a.read(), b.read())
+            source = json.loads(run("mocap-info", "--json", trc).stdout)
+            back = json.loads(run("mocap-info", "--json", second).stdout)
+            for key in ("frames", "frame_rate", "units", "start_time"):
+                self.assertEqual(back[key], source[key], key)
+            with open(trc) as f:
+                lines = f.read().splitlines()
+            trc_rows = [line.split("\t") for line in lines[5:] if line.strip()]
+            with open(second, newline="") as f:
+                rows = list(csv.reader(f))
+            body = rows[[r[0] for r in rows].index("frame") + 1:]
+            self.assertEqual([float(r[1]) for r in body], [float(r[1]) for r in trc_rows])
+            self.assertEqual([float(r[0]) for r in body], [float(r[0]) for r in trc_rows])
+            metres = os.path.join(folder, "m.csv")
+            r = run("mocap-convert", "--units", "m", second, metres)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(json.loads(run("mocap-info", "--json", metres).stdout)["units"], "m")
+
+    def test_refuses_its_input_through_a_link(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "take.csv")
+            self.assertEqual(run("mocap-convert", SAMPLE, path).returncode, 0)
+            with open(path, "rb") as f:
+                before = f.read()
+            os.symlink(path, os.path.join(folder, "soft.csv"))
+            os.link(path, os.path.join(folder, "hard.csv"))
+            for other in ("soft.csv", "hard.csv", "./take.csv"):
+                r = subprocess.run([os.path.join(BIN, "mocap-convert"), "take.csv", other],
+                                   capture_output=True, text=True, cwd=folder)
+                self.assertEqual(r.returncode, 2, other + ": " + r.stderr)
+                self.assertIn("refusing to overwrite", r.stderr)
+            with open(path, "rb") as f:
+                self.assertEqual(f.read(), before)
+
+    def test_read_only_output_is_refused_and_kept(self):
+        # issue 8 item 3
+        with tempfile.TemporaryDirectory() as folder:
+            for ext in ("csv", "h5", "c3d", "trc"):
+                path = os.path.join(folder, "locked." + ext)
+                with open(path, "w") as f:
+                    f.write("precious\n")
+                os.chmod(path, 0o444)
+                r = run("mocap-convert", SAMPLE, path)
+                self.assertEqual(r.returncode, 1, ext + ": " + r.stderr)
+                self.assertIn("read-only (mode 0444)", r.stderr)
+                self.assertIn(path, r.stderr)
+                with open(path) as f:
+                    self.assertEqual(f.read(), "precious\n")
+            self.assertEqual([n for n in os.listdir(folder) if n.startswith(".mocap-")], [])
 
 
 def png_size(path):

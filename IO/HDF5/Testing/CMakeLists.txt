@@ -1,3 +1,6 @@
 if (BUILD_TESTING)
   add_subdirectory(Cxx)
 endif ()
+if (MOCAP_BUILD_FUZZERS)
+  add_subdirectory(Fuzz)
+endif ()

@@ -7,3 +7,8 @@ mocap_add_gtest(TestMocapTakeFilter
   SOURCES TestMocapTakeFilter.cxx
   LINK MocapVTK::CommonCore
   LABELS unit)
+
+mocap_add_gtest(TestMocapAtomicFile
+  SOURCES TestMocapAtomicFile.cxx
+  LINK MocapVTK::CommonCore
+  LABELS unit)

@@ -23,6 +23,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -324,7 +329,57 @@ TEST(TestMocapC3DWriter, BadInputLeavesNoFile)
     auto take = SmallTake(3);
     mocap::testing::ExpectVTKMessages expect;
     EXPECT_FALSE(Write(take, nullptr, mocap::testing::TemporaryFile("no/such/dir/x.c3d")));
-    EXPECT_NE(expect.Text().find("cannot create"), std::string::npos) << expect.Text();
+    EXPECT_NE(expect.Text().find("does not exist"), std::string::npos) << expect.Text();
   }
+}
+
+// Issue 8 item 15: OUT is a folder: said so, not "cannot rename ...: Success".
+TEST(TestMocapC3DWriter, OutputThatIsAFolderIsRefused)
+{
+  const std::string out = mocap::testing::TemporaryFile("folder.c3d");
+  std::filesystem::create_directories(out);
+  mocap::testing::ExpectVTKMessages expect;
+  EXPECT_FALSE(Write(SmallTake(3), nullptr, out));
+  EXPECT_NE(expect.Text().find("folder.c3d: is a directory, not a file"), std::string::npos)
+    << expect.Text();
+  EXPECT_EQ(expect.Text().find("Success"), std::string::npos) << expect.Text();
+  EXPECT_TRUE(std::filesystem::is_directory(out));
+}
+
+// Issue 8 item 2: a link planted at the name of the old temporary (OUT.part-<pid>) is not
+// followed: the link's target keeps its bytes and OUT becomes a file of its own.
+TEST(TestMocapC3DWriter, PlantedLinkIsNotFollowed)
+{
+  const std::string folder = mocap::testing::TemporaryFile("links");
+  std::filesystem::create_directories(folder);
+  const std::string victim = folder + "/victim.txt";
+  std::ofstream(victim) << "victim";
+  const std::string out = folder + "/out.c3d";
+  std::filesystem::create_symlink(victim, out + ".part-" + std::to_string(::getpid()));
+  ASSERT_TRUE(Write(SmallTake(3), nullptr, out));
+  EXPECT_FALSE(std::filesystem::is_symlink(out));
+  EXPECT_EQ(std::filesystem::file_size(out) % 512, 0u);
+  std::ifstream in(victim);
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "victim");
+}
+
+// Issue 8 item 3: a 0600 file stays 0600; a 0444 one is refused and kept.
+TEST(TestMocapC3DWriter, PermissionsAreKeptAndReadOnlyIsRefused)
+{
+  const std::string out = mocap::testing::TemporaryFile("private.c3d");
+  ASSERT_TRUE(Write(SmallTake(3), nullptr, out));
+  ASSERT_EQ(::chmod(out.c_str(), 0600), 0);
+  ASSERT_TRUE(Write(SmallTake(4), nullptr, out));
+  struct stat info;
+  ASSERT_EQ(::stat(out.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0600u);
+  ASSERT_EQ(::chmod(out.c_str(), 0444), 0);
+  const auto size = std::filesystem::file_size(out);
+  mocap::testing::ExpectVTKMessages expect;
+  EXPECT_FALSE(Write(SmallTake(40), nullptr, out));
+  EXPECT_NE(expect.Text().find("read-only (mode 0444)"), std::string::npos) << expect.Text();
+  EXPECT_EQ(std::filesystem::file_size(out), size);
 }
 } // namespace

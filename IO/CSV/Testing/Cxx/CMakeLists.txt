@@ -1,4 +1,4 @@
 mocap_add_gtest(TestMocapCSVWriter
   SOURCES TestMocapCSVWriter.cxx
-  LINK MocapVTK::IOCSV MocapVTK::CommonCore
+  LINK MocapVTK::IOCSV MocapVTK::IOSensorTable MocapVTK::CommonCore
   LABELS unit)

@@ -1,9 +1,12 @@
 #include "MocapTakeArrays.h"
 #include "MocapTestSupport.h"
 #include "vtkMocapCSVWriter.h"
+#include "vtkMocapSensorTableReader.h"
 #include "vtkMocapTake.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -46,7 +49,8 @@ TEST(CSVWriter, WritesTheDocumentedColumns)
   writer->SetFileName(path.c_str());
   writer->SetInputData(take);
   ASSERT_EQ(writer->Write(), 1);
-  const std::string expected =
+  const std::string expected = "MocapSensorTable,1\nFrameRate,4\nUpAxis,Y\n"
+                               "Orientation,quaternion\n"
     "frame,time,Hips.x,Hips.y,Hips.z,\"Left,Knee.x\",\"Left,Knee.y\",\"Left,Knee.z\","
     "Hips.qw,Hips.qx,Hips.qy,Hips.qz,\"Left,Knee.qw\",\"Left,Knee.qx\",\"Left,Knee.qy\","
     "\"Left,Knee.qz\"\n"
@@ -81,4 +85,75 @@ TEST(CSVWriter, AFailedWriteLeavesTheOldFile)
   mocap::testing::ExpectVTKMessages expect;
   writer->Write();
   EXPECT_EQ(Slurp(path), "old content\n");
+}
+
+// Issue 8 item 11, issue 7 item 6: what the CSV writer writes, the sensor-table reader reads
+// back with its units, rate, up axis, frame numbers and each frame's own time (FrameTimes;
+// here they differ from StartTime + f / FrameRate, which the writer used to write instead).
+TEST(CSVWriter, ReadsBackWithUnitsRateAndRealFrameTimes)
+{
+  vtkNew<vtkPolyData> take;
+  ASSERT_TRUE(vtkMocapTake::Initialize(take, 3, 1, false));
+  vtkMocapTake::SetJoint(take, 0, "RASI", -1);
+  vtkMocapTake::SetFrameRate(take, 100.0);
+  vtkMocapTake::SetStartTime(take, 0.0);
+  vtkMocapTake::SetFieldString(take->GetFieldData(), mocap::arrays::Units, "m");
+  vtkMocapTake::SetFieldString(take->GetFieldData(), mocap::arrays::UpAxis, "Z");
+  const double times[3] = { 0.5, 0.51, 0.52 };
+  const double numbers[3] = { 51, 52, 53 };
+  for (const auto& [name, values] :
+    { std::make_pair(mocap::arrays::FrameTimes, times),
+      std::make_pair(mocap::arrays::FrameNumbers, numbers) })
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    for (int f = 0; f < 3; ++f)
+    {
+      array->InsertNextValue(values[f]);
+    }
+    take->GetFieldData()->AddArray(array);
+  }
+  for (int f = 0; f < 3; ++f)
+  {
+    take->GetPoints()->SetPoint(f, 0.1 * f, 0.2, 1.0 / 3.0);
+  }
+  take->GetPointData()->GetArray(mocap::arrays::Valid)->SetTuple1(1, mocap::Missing);
+
+  const std::string path = mocap::testing::TemporaryFile("roundtrip.csv");
+  vtkNew<vtkMocapCSVWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(take);
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_EQ(Slurp(path),
+    "MocapSensorTable,1\nFrameRate,100\nUnits,m\nUpAxis,Z\nframe,time,RASI.x,RASI.y,RASI.z\n"
+    "51,0.5,0,0.2,0.3333333333333333\n52,0.51,,,\n53,0.52,0.2,0.2,0.3333333333333333\n");
+
+  vtkNew<vtkMocapSensorTableReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* back = reader->GetOutput();
+  EXPECT_EQ(vtkMocapTake::GetUnits(back), "m");
+  EXPECT_EQ(vtkMocapTake::GetUpAxis(back), "Z");
+  EXPECT_EQ(vtkMocapTake::GetFrameRate(back), 100.0);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(back), 3);
+  EXPECT_EQ(vtkMocapTake::GetStartTime(back), 0.5);
+  auto* backTimes =
+    vtkDataArray::SafeDownCast(back->GetFieldData()->GetAbstractArray(mocap::arrays::FrameTimes));
+  auto* backNumbers = vtkDataArray::SafeDownCast(
+    back->GetFieldData()->GetAbstractArray(mocap::arrays::FrameNumbers));
+  ASSERT_TRUE(backTimes && backNumbers);
+  for (int f = 0; f < 3; ++f)
+  {
+    EXPECT_EQ(backTimes->GetTuple1(f), times[f]);
+    EXPECT_EQ(backNumbers->GetTuple1(f), numbers[f]);
+  }
+  EXPECT_EQ(back->GetPointData()->GetArray(mocap::arrays::Valid)->GetTuple1(1), 0);
+  EXPECT_EQ(back->GetPoints()->GetPoint(2)[2], 1.0 / 3.0);
+
+  // and written again from what was read, the same bytes
+  const std::string again = mocap::testing::TemporaryFile("roundtrip2.csv");
+  writer->SetFileName(again.c_str());
+  writer->SetInputData(back);
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_EQ(Slurp(again), Slurp(path));
 }

@@ -1,6 +1,7 @@
 // Round trips through vtkMocapHDF5Writer and vtkMocapHDF5Reader, several takes per file, and
 // the atomic write. Takes are built by hand (MocapHDF5TestTakes), so every expected value is
 // the value that was put in: the comparison is memcmp of the arrays' bytes, NaN payloads too.
+#include "MocapAtomicFile.h"
 #include "MocapHDF5TestTakes.h"
 #include "MocapTakeArrays.h"
 #include "MocapTestSupport.h"
@@ -22,10 +23,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace mocap::testing;
 
@@ -72,11 +81,25 @@ std::string Folder(const std::string& path)
 }
 } // namespace
 
-// Temporary files a writer left beside `path`. Only this file's own: other tests write
-// atomically in the same scratch folder at the same time.
+// A scratch folder of the test's own for `name`: the writer's temporaries are counted there
+// (other tests write atomically in the shared scratch folder at the same time).
+static std::string OwnFolderFile(const std::string& name)
+{
+  const std::string folder = TemporaryFile("folder");
+  std::filesystem::create_directories(folder);
+  return folder + "/" + name;
+}
+
+// Temporary files a writer left beside `path` (the lock file of AddTake mode stays by design).
 static int Leftovers(const std::string& path)
 {
-  return CountEntries(Folder(path), std::filesystem::path(path).filename().string() + ".tmp-");
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(Folder(path)))
+  {
+    const std::string name = entry.path().filename().string();
+    count += mocap::IsAtomicFileLitter(name) && name.rfind(".mocap-lock-", 0) != 0 ? 1 : 0;
+  }
+  return count;
 }
 
 TEST(MocapHDF5Writer, RoundTripIsBitIdentical)
@@ -261,7 +284,7 @@ TEST(MocapHDF5Writer, ReplaceFileModeDropsTheOtherTakes)
 
 TEST(MocapHDF5Writer, InvalidTakeIsRefusedAndTheOldFileKept)
 {
-  const std::string path = TemporaryFile("keep.h5");
+  const std::string path = OwnFolderFile("keep.h5");
   ASSERT_TRUE(Write(MakeTake(8, 2, false, true, 5), path));
   const std::string before = FileBytes(path);
   ASSERT_FALSE(before.empty());
@@ -302,7 +325,7 @@ TEST(MocapHDF5Writer, MissingFolderFailsCleanly)
 
 TEST(MocapHDF5Writer, TargetThatIsADirectoryIsRefused)
 {
-  const std::string path = TemporaryFile("a_folder.h5");
+  const std::string path = OwnFolderFile("a_folder.h5");
   std::filesystem::create_directories(path);
   vtkNew<vtkMocapHDF5Writer> writer;
   writer->SetInputData(MakeTake(3, 2, false, false, 1));
@@ -318,7 +341,8 @@ TEST(MocapHDF5Writer, TargetThatIsADirectoryIsRefused)
 
 TEST(MocapHDF5Writer, AddingToAFileThatIsNotATakeFileIsRefused)
 {
-  const std::string path = WriteTemporaryFile("notes.h5", "these are my notes, not HDF5\n");
+  const std::string path = OwnFolderFile("notes.h5");
+  std::ofstream(path) << "these are my notes, not HDF5\n";
   const std::string before = FileBytes(path);
   vtkNew<vtkMocapHDF5Writer> writer;
   writer->SetInputData(MakeTake(3, 2, false, false, 1));
@@ -398,4 +422,121 @@ TEST(MocapHDF5Writer, CompressionShrinksARealisticTake)
   const double raw = 600.0 * 20 * (3 * 8 + 4 * 8 + 1);
   EXPECT_LT(static_cast<double>(std::filesystem::file_size(path)), 0.9 * raw);
   EXPECT_EQ(CompareTakes(take, Read(path)->GetOutput()), "");
+}
+
+// Issue 8 item 1: two programs adding 15 takes each to one file must leave all 30 (+ the first
+// take); the lock of AddTake mode makes them take turns (before it, 16 of 31 were left).
+TEST(MocapHDF5Writer, ConcurrentAddTakeLosesNoTake)
+{
+  const std::string path = OwnFolderFile("shared.h5");
+  ASSERT_TRUE(Write(MakeTake(20, 3, false, true, 1), path, "base"));
+  std::vector<pid_t> children;
+  for (const char* prefix : { "a", "b" })
+  {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+      for (int i = 0; i < 15; ++i)
+      {
+        const std::string name = prefix + std::to_string(i);
+        vtkNew<vtkMocapHDF5Writer> writer;
+        writer->SetInputData(MakeTake(20, 3, false, true, i + 2));
+        writer->SetFileName(path.c_str());
+        writer->SetTakeName(name.c_str());
+        writer->SetModeToAddTake();
+        if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError)
+        {
+          ::_exit(3);
+        }
+      }
+      ::_exit(0);
+    }
+    children.push_back(child);
+  }
+  for (pid_t child : children)
+  {
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  }
+  auto reader = Read(path);
+  ASSERT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  const auto names = Names(reader->GetTakeNames());
+  EXPECT_EQ(names.size(), 31u);
+  for (const char* prefix : { "a", "b" })
+  {
+    for (int i = 0; i < 15; ++i)
+    {
+      const std::string name = prefix + std::to_string(i);
+      EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+    }
+  }
+  EXPECT_EQ(Leftovers(path), 0);
+}
+
+// Issue 8 item 3: replacing a take file keeps its mode and owner; a read-only one is refused.
+TEST(MocapHDF5Writer, ReplacingKeepsPermissionsAndRefusesReadOnly)
+{
+  const std::string path = OwnFolderFile("private.h5");
+  ASSERT_TRUE(Write(MakeTake(5, 2, false, true, 1), path));
+  ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+  ASSERT_EQ(::chown(path.c_str(), 1234, 4321), 0); // CI runs the tests as root
+  ASSERT_TRUE(Write(MakeTake(6, 2, false, true, 2), path));
+  struct stat info;
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0600u);
+  EXPECT_EQ(info.st_uid, 1234u);
+  EXPECT_EQ(info.st_gid, 4321u);
+
+  ASSERT_EQ(::chmod(path.c_str(), 0444), 0);
+  const std::string before = FileBytes(path);
+  vtkNew<vtkMocapHDF5Writer> writer;
+  writer->SetInputData(MakeTake(7, 2, false, true, 3));
+  writer->SetFileName(path.c_str());
+  {
+    ExpectVTKMessages expect;
+    EXPECT_EQ(writer->Write(), 0);
+    EXPECT_NE(expect.Text().find("read-only (mode 0444)"), std::string::npos) << expect.Text();
+  }
+  EXPECT_EQ(FileBytes(path), before);
+  EXPECT_EQ(Leftovers(path), 0);
+}
+
+// Issue 8 item 6: when the file cannot grow (a full disk; here the file-size limit with SIGXFSZ
+// ignored), the writer reports it and the process exits normally: HDF5's clean-up at exit
+// used to crash (exit 139) on the file it could not close. The old file survives.
+TEST(MocapHDF5Writer, FullDiskFailsCleanlyAndTheProcessExitsNormally)
+{
+  const std::string path = OwnFolderFile("full.h5");
+  ASSERT_TRUE(Write(MakeTake(4, 2, false, true, 1), path));
+  const std::string before = FileBytes(path);
+  for (const rlim_t limit : { rlim_t(2048), rlim_t(20000), rlim_t(200000), rlim_t(900000) })
+  {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+      ::signal(SIGXFSZ, SIG_IGN);
+      struct rlimit size = { limit, limit };
+      ::setrlimit(RLIMIT_FSIZE, &size);
+      vtkNew<vtkMocapHDF5Writer> writer;
+      writer->SetInputData(MakeTake(4000, 20, false, true, 2));
+      writer->SetFileName(path.c_str());
+      writer->SetCompressionLevel(0);
+      vtkObject::GlobalWarningDisplayOff();
+      const int ok = writer->Write();
+      // a normal exit, running every atexit handler (HDF5's among them)
+      std::exit(ok == 0 && writer->GetLastError().find("File too large") != std::string::npos
+          ? 1
+          : 4);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status)) << "limit " << limit << ": killed by signal "
+                                   << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << "limit " << limit;
+    EXPECT_EQ(FileBytes(path), before);
+    EXPECT_EQ(Leftovers(path), 0);
+  }
 }
