@@ -216,6 +216,7 @@ class Index(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(table, newline="") as f:
                 rows = list(csv.reader(f))
+            rows = rows[[r[0] for r in rows].index("frame"):]  # after the header lines
             data = np.array(rows[1:], dtype=float)
             t, y = data[:, 1], data[:, rows[0].index("Hips.y")]
             y = np.convolve(y, np.ones(15) / 15, mode="same")

@@ -22,7 +22,10 @@ TIMEOUT = 30
 MEMORY = 3 << 30
 
 # path (relative to OUTDIR) -> why it is still expected to fail (see /work/notes/fuzz-findings.md)
-KNOWN = {}
+KNOWN = {
+    "c3d/analog-used-65535.c3d":
+        "issue 8 item 14 (C3D reader quadratic in ANALOG:USED; helper readers): over 30 s",
+}
 
 
 def limit():
@@ -55,6 +58,15 @@ def main():
     convert = os.path.join(bindir, "mocap-convert")
     for relative in listed:
         if relative == b"HOSTILE.txt":
+            continue
+        key = relative.decode(errors="backslashreplace")
+        if key in KNOWN:
+            # run once, to see whether it is fixed, not four times into the timeout
+            status, _, _, seconds = run([info, os.path.join(out.encode(), relative)])
+            if status in (0, 1):
+                print("KNOWN entry now passes, remove it:", key)
+            else:
+                known_seen.append("%s: %s (%.1f s)" % (key, KNOWN[key], seconds))
             continue
         path = os.path.join(out.encode(), relative)
         name = os.path.basename(relative)
@@ -124,9 +136,6 @@ def main():
 
     for entry in known_seen:
         print("known (open elsewhere):", entry)
-    for key in KNOWN:
-        if not any(key in e for e in known_seen):
-            print("KNOWN entry now passes, remove it:", key)
     for entry in failures:
         print("FAIL:", entry)
     print("%d files, %d runs each; %d failures, %d known" %

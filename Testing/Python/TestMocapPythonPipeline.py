@@ -73,8 +73,13 @@ class PythonPipeline(unittest.TestCase):
             writer.SetFileName(out)
             self.assertEqual(writer.Write(), 1)
             with open(out) as f:
-                header = f.readline().rstrip("\n").split(",")
-                rows = sum(1 for _ in f)
+                lines = f.read().splitlines()
+            # header lines of the sensor table (Documentation/CSV.md), then the column row
+            self.assertEqual(lines[0], "MocapSensorTable,1")
+            start = [line.split(",")[0] for line in lines].index("frame")
+            self.assertIn("FrameRate,120", lines[:start])
+            header = lines[start].split(",")
+            rows = len(lines) - start - 1
             self.assertEqual(header[:3], ["frame", "time", "Hips.x"])
             self.assertEqual(rows, 2752)
 
