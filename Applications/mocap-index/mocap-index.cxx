@@ -1,6 +1,8 @@
 // mocap-index IN OUT.png: the motion index of a take as a colour strip (Kihira & Saitoh), or
 // its first or second derivative, and optionally the angle table as CSV.
 #include "MocapApplication.h"
+#include "MocapAtomicFile.h"
+#include "MocapOutputs.h"
 #include "MocapTakeIO.h"
 #include "vtkMocapBodyMap.h"
 #include "vtkMocapIndexDerivative.h"
@@ -21,27 +23,10 @@
 #include "vtkTable.h"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 namespace
 {
-// Write beside the target and rename, so OUT is never half written.
-std::string TemporaryBeside(const std::string& path, const std::string& suffix)
-{
-  return path + ".tmp-" + std::to_string(::getpid()) + suffix;
-}
-
-void Commit(const std::string& temporary, const std::string& path)
-{
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    throw mocap::app::InputError("cannot write " + path);
-  }
-}
-
 void WriteCSV(vtkImageData* index, vtkImageData* values, const std::string& valueName,
   const std::string& path)
 {
@@ -57,36 +42,36 @@ void WriteCSV(vtkImageData* index, vtkImageData* values, const std::string& valu
   double spacing[3], origin[3];
   index->GetSpacing(spacing);
   index->GetOrigin(origin);
-  const std::string temporary = TemporaryBeside(path, ".csv");
-  {
-    std::ofstream out(temporary);
-    out << "Frame,Time";
-    for (int r = 0; r < dims[1]; ++r)
-    {
-      out << "," << names->GetValue(r);
-    }
-    out << "\n";
-    char buffer[64];
-    for (int f = 0; f < dims[0]; ++f)
-    {
-      std::snprintf(buffer, sizeof(buffer), "%.17g", origin[0] + f * spacing[0]);
-      out << f << "," << buffer;
+  std::string error;
+  const bool ok = mocap::WriteStreamAtomically(
+    path,
+    [&](std::ostream& out, std::string&) {
+      out << "Frame,Time";
       for (int r = 0; r < dims[1]; ++r)
       {
-        const double v = array->GetValue(static_cast<vtkIdType>(r) * dims[0] + f);
-        std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-        out << "," << (v == v ? buffer : "nan");
+        out << "," << names->GetValue(r);
       }
       out << "\n";
-    }
-    out.flush();
-    if (!out)
-    {
-      std::remove(temporary.c_str());
-      throw mocap::app::InputError("cannot write " + path);
-    }
+      char buffer[64];
+      for (int f = 0; f < dims[0]; ++f)
+      {
+        std::snprintf(buffer, sizeof(buffer), "%.17g", origin[0] + f * spacing[0]);
+        out << f << "," << buffer;
+        for (int r = 0; r < dims[1]; ++r)
+        {
+          const double v = array->GetValue(static_cast<vtkIdType>(r) * dims[0] + f);
+          std::snprintf(buffer, sizeof(buffer), "%.17g", v);
+          out << "," << (v == v ? buffer : "nan");
+        }
+        out << "\n";
+      }
+      return true;
+    },
+    error);
+  if (!ok)
+  {
+    throw mocap::app::InputError(path + ": " + error);
   }
-  Commit(temporary, path);
 }
 } // namespace
 
@@ -125,18 +110,15 @@ int main(int argc, char** argv)
     "physical mode: deg/s^2 coloured full red");
   cli.add_option("--smoothing", window, "physical mode: Savitzky-Golay window in seconds");
   cli.add_option("--key-frames", keyFrames, "also write the key frames (Frame,Time,Score) CSV");
-  cli.add_option("--units", options.LengthUnit, "convert lengths to this unit (mm, cm, m)");
-  cli.add_option("--file-units", options.FileUnits,
-    "the length unit of a BVH file, which does not record it (mm, cm, m, in, ft)");
+  mocap::app::AddReadOptions(cli, options);
   return mocap::app::Run(cli, argc, argv, [&] {
     if (mocap::app::Extension(output) != "png")
     {
       throw mocap::app::UsageError("OUT must be a .png file: " + output);
     }
-    if (output == input)
-    {
-      throw mocap::app::UsageError("OUT is the input file; refusing to overwrite it");
-    }
+    // issue 8 item 4: no output may be an input or another output
+    mocap::app::CheckOutputs({ input, bodyMap }, { output, csv, keyFrames }, false,
+      { "OUT", "--csv", "--key-frames" });
     mocap::app::LoadedTake loaded;
     std::string error;
     vtkNew<mocap::app::TerminalProgress> progress;
@@ -203,17 +185,11 @@ int main(int argc, char** argv)
     strip->SetRowHeight(rowHeight);
     strip->SetTargetWidth(width);
     strip->Update();
-    const std::string temporary = TemporaryBeside(output, ".png");
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputData(strip->GetOutput());
-    writer->SetFileName(temporary.c_str());
-    writer->Write();
-    if (writer->GetErrorCode() != 0)
+    std::string writeError;
+    if (!mocap::app::WritePNG(strip->GetOutput(), output, writeError))
     {
-      std::remove(temporary.c_str());
-      throw mocap::app::InputError("cannot write " + output);
+      throw mocap::app::InputError(writeError);
     }
-    Commit(temporary, output);
     if (!csv.empty())
     {
       WriteCSV(index->GetOutput(), result, valueName, csv);
@@ -225,18 +201,23 @@ int main(int argc, char** argv)
       keys->SetSmoothingWindow(window);
       keys->Update();
       vtkTable* table = keys->GetOutput();
-      const std::string temporaryKeys = TemporaryBeside(keyFrames, ".csv");
+      const bool written = mocap::WriteStreamAtomically(
+        keyFrames,
+        [table](std::ostream& out, std::string&) {
+          out << "Frame,Time,Score\n";
+          for (vtkIdType i = 0; i < table->GetNumberOfRows(); ++i)
+          {
+            out << table->GetValueByName(i, "Frame").ToString() << ","
+                << table->GetValueByName(i, "Time").ToString() << ","
+                << table->GetValueByName(i, "Score").ToString() << "\n";
+          }
+          return true;
+        },
+        writeError);
+      if (!written)
       {
-        std::ofstream out(temporaryKeys);
-        out << "Frame,Time,Score\n";
-        for (vtkIdType i = 0; i < table->GetNumberOfRows(); ++i)
-        {
-          out << table->GetValueByName(i, "Frame").ToString() << ","
-              << table->GetValueByName(i, "Time").ToString() << ","
-              << table->GetValueByName(i, "Score").ToString() << "\n";
-        }
+        throw mocap::app::InputError(keyFrames + ": " + writeError);
       }
-      Commit(temporaryKeys, keyFrames);
     }
   });
 }
