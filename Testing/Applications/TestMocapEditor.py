@@ -37,8 +37,10 @@ def key(k):
 
 
 def rows(path):
+    # a CSV take is a sensor table: header lines first, then the column row (Documentation/CSV.md)
     with open(path, newline="") as f:
-        return list(csv.reader(f))
+        table = list(csv.reader(f))
+    return table[[r[0] if r else "" for r in table].index("frame"):]
 
 
 class MocapEditor(unittest.TestCase):
