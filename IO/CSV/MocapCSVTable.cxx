@@ -71,7 +71,8 @@ bool WriteTable(const TakeView& take, const TableHeader& header, std::ostream& o
   {
     line += "Units," + Field(header.Units) + "\n";
   }
-  if (!header.UpAxis.empty())
+  // The sensor table holds an axis, not a direction: a signed axis (C3D's "-Z") is left out.
+  if (header.UpAxis == "X" || header.UpAxis == "Y" || header.UpAxis == "Z")
   {
     line += "UpAxis," + Field(header.UpAxis) + "\n";
   }
