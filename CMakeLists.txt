@@ -14,10 +14,10 @@ endif ()
 include(GNUInstallDirs)
 # Installed programs and Python modules find the libraries without ldconfig.
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/CMake")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/CMake")
 
 option(MOCAP_WRAP_PYTHON "Wrap the modules for Python as the package mocapvtk" ON)
 option(MOCAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -99,12 +99,12 @@ endif ()
 
 include(CMakePackageConfigHelpers)
 configure_package_config_file(CMake/MocapVTKConfig.cmake.in
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfig.cmake"
+  "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK")
 write_basic_package_version_file(
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfigVersion.cmake"
+  "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfigVersion.cmake"
   COMPATIBILITY SameMajorVersion)
 install(FILES
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfig.cmake"
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfigVersion.cmake"
+  "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfig.cmake"
+  "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK/MocapVTKConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MocapVTK")

@@ -1,4 +1,4 @@
-# mocap_add_gtest(<name> SOURCES <file>... LINK <target>... LABELS <label>...)
+# mocap_add_gtest(<name> SOURCES <file>... LINK <target>... LABELS <label>... [TIMEOUT <s>])
 #
 # One GoogleTest executable named after the class it tests, each TEST registered with ctest by
 # gtest_discover_tests. Every test fails when VTK logs an error it did not expect
@@ -6,18 +6,24 @@
 # library (an environment variable of the same name overrides each): gtest_discover_tests
 # cannot pass a list of several ENVIRONMENT entries through to the tests it discovers.
 function (mocap_add_gtest name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LINK;LABELS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TIMEOUT" "SOURCES;LINK;LABELS")
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE MocapTestSupport ${arg_LINK})
   set_target_properties(${name} PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/bin")
+    RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/bin")
   list(LENGTH arg_LABELS label_count)
   if (NOT label_count EQUAL 1)
     message(FATAL_ERROR "mocap_add_gtest(${name}): give exactly one label (unit, data, ...)")
   endif ()
+  # TIMEOUT bounds each test of the program: for tests of bounded work on hostile input, where
+  # the old cost was minutes.
+  set(timeout_property)
+  if (arg_TIMEOUT)
+    set(timeout_property TIMEOUT ${arg_TIMEOUT})
+  endif ()
   gtest_discover_tests(${name}
     TEST_PREFIX "${name}."
-    PROPERTIES LABELS "${arg_LABELS}"
+    PROPERTIES LABELS "${arg_LABELS}" ${timeout_property}
     DISCOVERY_TIMEOUT 60)
 endfunction ()
 
@@ -35,7 +41,7 @@ function (mocap_add_fuzzer name)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(${name} PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/fuzz")
+    RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/fuzz")
 endfunction ()
 
 # mocap_add_benchmark(<name> SOURCES <file>... LINK <target>...)
@@ -51,5 +57,5 @@ function (mocap_add_benchmark name)
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE benchmark::benchmark ${arg_LINK})
   set_target_properties(${name} PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/benchmarks")
+    RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/benchmarks")
 endfunction ()

@@ -1,6 +1,7 @@
 set(classes
   vtkMocapTake
-  vtkMocapTakeFilter)
+  vtkMocapTakeFilter
+  vtkMocapTakeReader)
 
 set(nowrap_classes
   MocapAtomicFile

@@ -94,7 +94,10 @@ bool TakeView::Bind(vtkPolyData* take, std::string& error)
          "frame-major layout)";
     return fail(s.str());
   }
-  this->NumberOfFrames = joints == 0 ? 0 : n / joints;
+  // A take with no joints has no points to count its frames by: its FrameTimes do.
+  auto* frameTimes = fd->GetAbstractArray("FrameTimes");
+  this->NumberOfFrames =
+    joints == 0 ? (frameTimes ? frameTimes->GetNumberOfTuples() : 0) : n / joints;
 
   this->Names.resize(joints);
   this->ParentIndices.resize(joints);

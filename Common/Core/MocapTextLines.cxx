@@ -66,6 +66,55 @@ std::string Quote(std::string_view s)
   return out + "'";
 }
 
+std::string Printable(std::string_view s)
+{
+  static const char* const digits = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(s.size());
+  auto escape = [&](unsigned char c)
+  {
+    out += "\\x";
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  };
+  std::size_t i = 0;
+  while (i < s.size())
+  {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 32 && c < 127)
+    {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    // A well-formed UTF-8 sequence (no overlong forms, no surrogates, at most U+10FFFF).
+    std::size_t length = c >= 0xC2 && c <= 0xDF ? 2 : (c >= 0xE0 && c <= 0xEF ? 3 : 0);
+    length = c >= 0xF0 && c <= 0xF4 ? 4 : length;
+    bool ok = length > 0 && i + length <= s.size();
+    for (std::size_t k = 1; ok && k < length; ++k)
+    {
+      ok = (static_cast<unsigned char>(s[i + k]) & 0xC0) == 0x80;
+    }
+    if (ok && length >= 3)
+    {
+      const auto second = static_cast<unsigned char>(s[i + 1]);
+      ok = !(c == 0xE0 && second < 0xA0) && !(c == 0xED && second >= 0xA0) &&
+        !(c == 0xF0 && second < 0x90) && !(c == 0xF4 && second >= 0x90);
+    }
+    if (ok)
+    {
+      out.append(s.substr(i, length));
+      i += length;
+    }
+    else
+    {
+      escape(c);
+      ++i;
+    }
+  }
+  return out;
+}
+
 std::string LineText(std::size_t line)
 {
   return "line " + std::to_string(line);

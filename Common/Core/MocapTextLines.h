@@ -41,6 +41,13 @@ MOCAPVTKCOMMONCORE_EXPORT bool StartsWithNoCase(std::string_view s, std::string_
 /// non-ASCII bytes shown as '?'.
 MOCAPVTKCOMMONCORE_EXPORT std::string Quote(std::string_view s);
 
+/**
+ * `s` safe to print in a message: printable ASCII and well-formed UTF-8 sequences as they are,
+ * every other byte (control characters, bytes of damaged or non-UTF-8 text) as `\xNN`. The one
+ * escape every reader applies to text it quotes from a file.
+ */
+MOCAPVTKCOMMONCORE_EXPORT std::string Printable(std::string_view s);
+
 /// "line N".
 MOCAPVTKCOMMONCORE_EXPORT std::string LineText(std::size_t line);
 

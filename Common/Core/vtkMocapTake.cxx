@@ -177,7 +177,14 @@ int vtkMocapTake::GetNumberOfJoints(vtkPolyData* take)
 vtkIdType vtkMocapTake::GetNumberOfFrames(vtkPolyData* take)
 {
   const int joints = GetNumberOfJoints(take);
-  return joints > 0 ? take->GetNumberOfPoints() / joints : 0;
+  if (joints > 0)
+  {
+    return take->GetNumberOfPoints() / joints;
+  }
+  // A take with no joints has no points to count its frames by: its FrameTimes do.
+  auto* frameTimes = take ? take->GetFieldData()->GetAbstractArray("FrameTimes")
+                          : nullptr;
+  return frameTimes ? frameTimes->GetNumberOfTuples() : 0;
 }
 
 double vtkMocapTake::GetFrameRate(vtkPolyData* take)
@@ -297,13 +304,10 @@ void vtkMocapTake::SetSource(vtkPolyData* take, const std::string& format, const
   SetFieldString(take->GetFieldData(), mocap::arrays::SourceFile, file);
 }
 
-double vtkMocapTake::MillimetresPerUnit(const std::string& unit)
+double vtkMocapTake::MillimetresPerUnit(const std::string& u)
 {
-  std::string u;
-  for (char c : unit)
-  {
-    u += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
+  // Case-exact: "M" or "Mm" (megametres) is not a way of writing mm, so no spelling is
+  // guessed; the same rule for every reader and every program.
   struct Unit
   {
     const char* Names[5];
@@ -340,16 +344,33 @@ bool vtkMocapTake::ConvertLengthUnits(vtkPolyData* take, const std::string& unit
   }
   auto* points = take->GetPoints() ? vtkDoubleArray::SafeDownCast(take->GetPoints()->GetData())
                                    : nullptr;
-  if (points && from != unit)
+  auto scaleArray = [](vtkDoubleArray* array, double scale, bool keepNegative)
   {
-    const double scale = fromMillimetres / toMillimetres;
-    double* values = points->GetPointer(0);
-    const vtkIdType n = 3 * points->GetNumberOfTuples();
+    double* values = array->GetPointer(0);
+    const vtkIdType n = array->GetNumberOfValues();
     for (vtkIdType i = 0; i < n; ++i)
     {
-      values[i] *= scale; // NaN (missing) stays NaN
+      // NaN (missing) stays NaN; a negative residual (-1: missing) is a flag, not a length
+      if (!keepNegative || values[i] >= 0.0)
+      {
+        values[i] *= scale;
+      }
     }
-    points->Modified();
+    array->Modified();
+  };
+  if (from != unit)
+  {
+    const double scale = fromMillimetres / toMillimetres;
+    if (points)
+    {
+      scaleArray(points, scale, false);
+    }
+    // A C3D residual is a length in the take's unit too.
+    if (auto* residual = vtkDoubleArray::SafeDownCast(
+          take->GetPointData()->GetArray(mocap::arrays::Residual)))
+    {
+      scaleArray(residual, scale, true);
+    }
   }
   SetUnits(take, unit);
   return true;

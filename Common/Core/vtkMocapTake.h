@@ -83,14 +83,14 @@ public:
 
   /**
    * Millimetres per length unit: "mm" 1, "cm" 10, "m" 1000, "in" 25.4, "ft" 304.8 (also their
-   * long names, e.g. "millimetres", any letter case); 0 for a unit that is not known. The one
-   * table of length units that readers and filters convert with.
+   * long names in lower case, e.g. "millimetres"); 0 for any other (case-exact: "M", "Mm" are
+   * unknown). The one table of length units that readers, filters and programs convert with.
    */
   static double MillimetresPerUnit(const std::string& unit);
 
   /**
-   * Scale the take's points in place from its `Units` to `unit` and set `Units`. Returns
-   * false (and changes nothing) when either unit is not known to MillimetresPerUnit.
+   * Scale the points (and `Residual`'s non-negative values) from `Units` to `unit`; set `Units`.
+   * Returns false (and changes nothing) when either unit is unknown to MillimetresPerUnit.
    */
   static bool ConvertLengthUnits(vtkPolyData* take, const std::string& unit);
 

@@ -49,7 +49,9 @@ void FrameRange(const Document& doc, const double* motion, std::size_t begin, st
         }
         else
         {
-          translation[ChannelAxis(channel)] += value;
+          // A position channel holds the joint's whole local translation on its axis: it
+          // replaces OFFSET there (as Blender and bvhio read it), on the root as on any joint.
+          translation[ChannelAxis(channel)] = value;
         }
       }
       translation *= lengthScale;

@@ -191,18 +191,16 @@ double Document::FrameRate() const
   return rate;
 }
 
-bool ParseStructure(const char* data, std::size_t size, Document& doc, std::string& error,
-                    const Limits& limits)
+namespace
 {
-  doc = Document();
-  Tokenizer tokens(data, size);
+// The sections of a BVH file, each returning false with `error` = "line N: ..." on failure.
+bool ParseHierarchy(Tokenizer& tokens, Document& doc, std::string& error, const Limits& limits)
+{
   auto fail = [&](const std::string& message)
   {
     error = AtLine(tokens.LineOfToken(), message);
-    doc = Document();
     return false;
   };
-
   std::string_view token = tokens.Next();
   if (token != "HIERARCHY")
   {
@@ -215,8 +213,9 @@ bool ParseStructure(const char* data, std::size_t size, Document& doc, std::stri
   std::vector<int> open; // joints whose '{' is open
   bool inEndSite = false;
   int endSiteOf = -1;
-  token = tokens.Next();
-  while (true)
+  auto tooMany = [&]() { return static_cast<int>(doc.Joints.size()) >= limits.MaxJoints; };
+  const std::string tooManyText = "more than " + std::to_string(limits.MaxJoints) + " joints";
+  for (token = tokens.Next();; token = tokens.Next())
   {
     if (token.empty())
     {
@@ -253,21 +252,17 @@ bool ParseStructure(const char* data, std::size_t size, Document& doc, std::stri
       {
         return fail("a joint name longer than " + std::to_string(limits.MaxNameLength));
       }
-      if (static_cast<int>(doc.Joints.size()) >= limits.MaxJoints)
+      if (tooMany())
       {
-        return fail("more than " + std::to_string(limits.MaxJoints) + " joints");
+        return fail(tooManyText);
       }
       Joint joint;
       joint.Name = std::string(name);
       joint.Parent = open.empty() ? -1 : open.back();
       doc.Joints.push_back(joint);
-      if (!braceOnLine)
+      if (!braceOnLine && (token = tokens.Next()) != "{")
       {
-        token = tokens.Next();
-        if (token != "{")
-        {
-          return fail("expected '{' after " + Quote(joint.Name) + ", found " + Quote(token));
-        }
+        return fail("expected '{' after " + Quote(joint.Name) + ", found " + Quote(token));
       }
       open.push_back(static_cast<int>(doc.Joints.size()) - 1);
     }
@@ -277,19 +272,17 @@ bool ParseStructure(const char* data, std::size_t size, Document& doc, std::stri
       {
         return fail("End Site outside a joint");
       }
-      token = tokens.Next();
-      if (token != "Site")
+      if ((token = tokens.Next()) != "Site")
       {
         return fail("expected 'End Site', found 'End " + std::string(token) + "'");
       }
-      token = tokens.Next();
-      if (token != "{")
+      if ((token = tokens.Next()) != "{")
       {
         return fail("expected '{' after End Site, found " + Quote(token));
       }
-      if (static_cast<int>(doc.Joints.size()) >= limits.MaxJoints)
+      if (tooMany())
       {
-        return fail("more than " + std::to_string(limits.MaxJoints) + " joints");
+        return fail(tooManyText);
       }
       Joint site;
       site.Parent = open.back();
@@ -377,93 +370,119 @@ bool ParseStructure(const char* data, std::size_t size, Document& doc, std::stri
       {
         return fail("the hierarchy has no ROOT");
       }
-      break;
+      return true;
     }
     else
     {
       return fail("unexpected " + Quote(token) + " in the hierarchy");
     }
-    token = tokens.Next();
   }
+}
 
-  // MOTION header: "Frames: N" and "Frame Time: t" (the colon may be glued or spaced).
-  token = tokens.Next();
-  if (token == "Frames:" || token == "Frames")
+// The value after a "Key:" keyword (`words` tokens, e.g. {"Frame", "Time"}), which must be on
+// the keyword's own line: the colon may be glued to the last word or spaced, and the value
+// glued to the colon. An empty value is an error, never the next line's first number.
+bool KeywordValue(Tokenizer& tokens, const std::vector<std::string_view>& words,
+  std::string_view& value, std::string& error)
+{
+  std::string keyword;
+  for (auto w : words)
   {
-    if (token == "Frames")
-    {
-      token = tokens.Next();
-      if (token != ":")
-      {
-        return fail("expected 'Frames:', found 'Frames " + std::string(token) + "'");
-      }
-    }
-    token = tokens.Next();
-    double frames = 0;
-    if (!ParseNumber(token, frames) || frames < 0 || frames != std::floor(frames))
-    {
-      return fail("'Frames:' needs a whole number, found " + Quote(token));
-    }
-    doc.DeclaredFrames =
-      frames > 9e18 ? static_cast<long long>(9e18) : static_cast<long long>(frames);
+    keyword += (keyword.empty() ? "" : " ") + std::string(w);
   }
-  else if (token.size() > 7 && token.substr(0, 7) == "Frames:")
+  keyword += ":";
+  std::string_view token = tokens.Next();
+  const std::size_t line = tokens.LineOfToken();
+  auto fail = [&](const std::string& message)
   {
-    double frames = 0;
-    if (!ParseNumber(token.substr(7), frames) || frames < 0 || frames != std::floor(frames))
+    error = AtLine(line, message);
+    return false;
+  };
+  for (std::size_t w = 0; w + 1 < words.size(); ++w)
+  {
+    if (token != words[w])
     {
-      return fail("'Frames:' needs a whole number, found " + Quote(token));
-    }
-    doc.DeclaredFrames =
-      frames > 9e18 ? static_cast<long long>(9e18) : static_cast<long long>(frames);
-  }
-  else
-  {
-    return fail("expected 'Frames:' after MOTION, found " + Quote(token));
-  }
-  token = tokens.Next();
-  if (token != "Frame")
-  {
-    return fail("expected 'Frame Time:', found " + Quote(token));
-  }
-  token = tokens.Next();
-  if (token == "Time")
-  {
-    token = tokens.Next();
-    if (token != ":")
-    {
-      return fail("expected 'Frame Time:'");
+      return fail("expected '" + keyword + "', found " + Quote(token));
     }
     token = tokens.Next();
   }
-  else if (token == "Time:")
+  const std::string_view last = words.back();
+  if (token.substr(0, last.size()) != last)
+  {
+    return fail("expected '" + keyword + "', found " + Quote(token));
+  }
+  token.remove_prefix(last.size());
+  if (token.empty())
   {
     token = tokens.Next();
+    if (tokens.LineOfToken() != line || token.empty() || token[0] != ':')
+    {
+      return fail("expected '" + keyword + "'");
+    }
   }
-  else if (token.size() > 5 && token.substr(0, 5) == "Time:")
+  if (token[0] != ':')
   {
-    token = token.substr(5);
+    return fail("expected '" + keyword + "', found " +
+                Quote(std::string(last) + std::string(token)));
   }
-  else
+  token.remove_prefix(1);
+  if (token.empty())
   {
-    return fail("expected 'Frame Time:', found 'Frame " + std::string(token) + "'");
+    token = tokens.Next();
+    if (tokens.LineOfToken() != line)
+    {
+      token = std::string_view();
+    }
   }
-  if (!ParseNumber(token, doc.FrameTime) || !(doc.FrameTime > 0.0))
+  if (token.empty())
   {
-    return fail("'Frame Time:' needs a positive number of seconds, found " + Quote(token));
+    return fail("'" + keyword + "' has no value on its line");
   }
-  doc.FrameTimeText = std::string(token);
-  const std::size_t headerLine = tokens.LineOfToken();
-  tokens.SkipLine();
+  value = token;
+  return true;
+}
 
+bool ParseMotionHeader(Tokenizer& tokens, Document& doc, std::string& error)
+{
+  std::string_view value;
+  if (!KeywordValue(tokens, { "Frames" }, value, error))
+  {
+    return false;
+  }
+  double frames = 0;
+  if (!ParseNumber(value, frames) || frames < 0 || frames != std::floor(frames))
+  {
+    error = AtLine(tokens.LineOfToken(), "'Frames:' needs a whole number, found " + Quote(value));
+    return false;
+  }
+  doc.DeclaredFramesText = std::string(value);
+  doc.DeclaredFrames =
+    frames > 9e18 ? static_cast<long long>(9e18) : static_cast<long long>(frames);
+  if (!KeywordValue(tokens, { "Frame", "Time" }, value, error))
+  {
+    return false;
+  }
+  if (!ParseNumber(value, doc.FrameTime) || !(doc.FrameTime > 0.0))
+  {
+    error = AtLine(tokens.LineOfToken(),
+      "'Frame Time:' needs a positive number of seconds, found " + Quote(value));
+    return false;
+  }
+  doc.FrameTimeText = std::string(value);
   if (doc.ChannelCount == 0)
   {
-    return fail("the hierarchy has no CHANNELS, so there is no motion to read");
+    error = AtLine(tokens.LineOfToken(),
+      "the hierarchy has no CHANNELS, so there is no motion to read");
+    return false;
   }
+  return true;
+}
 
-  // Index the rows: the byte offset and line of every line that is not blank.
-  std::size_t pos = tokens.Position;
-  std::size_t line = headerLine;
+// The byte offset and line of every motion row (every line that is not blank) after the
+// MOTION header, which ends at `pos` on line `line`.
+bool IndexRows(const char* data, std::size_t size, std::size_t pos, std::size_t line,
+  Document& doc, std::string& error)
+{
   while (pos < size)
   {
     // pos is at a '\n' (or the end of the header line)
@@ -489,15 +508,54 @@ bool ParseStructure(const char* data, std::size_t size, Document& doc, std::stri
   if (doc.Rows.empty())
   {
     error = AtLine(line, "no motion rows follow the MOTION header");
-    doc = Document();
     return false;
   }
   if (doc.DeclaredFrames != static_cast<long long>(doc.Rows.size()))
   {
     std::ostringstream s;
-    s << "'Frames: " << doc.DeclaredFrames << "' but " << doc.Rows.size()
+    s << "'Frames: " << doc.DeclaredFramesText << "' but " << doc.Rows.size()
       << " motion rows follow; reading the " << doc.Rows.size() << " rows";
     doc.Warnings.push_back(s.str());
+  }
+  return true;
+}
+} // namespace
+
+namespace
+{
+bool ParseHeaderWith(Tokenizer& tokens, Document& doc, std::string& error, const Limits& limits)
+{
+  doc = Document();
+  if (!ParseHierarchy(tokens, doc, error, limits) || !ParseMotionHeader(tokens, doc, error))
+  {
+    doc = Document();
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+bool ParseHeader(const char* data, std::size_t size, Document& doc, std::string& error,
+                 const Limits& limits)
+{
+  Tokenizer tokens(data, size);
+  return ParseHeaderWith(tokens, doc, error, limits);
+}
+
+bool ParseStructure(const char* data, std::size_t size, Document& doc, std::string& error,
+                    const Limits& limits)
+{
+  Tokenizer tokens(data, size);
+  if (!ParseHeaderWith(tokens, doc, error, limits))
+  {
+    return false;
+  }
+  const std::size_t headerLine = tokens.LineOfToken();
+  tokens.SkipLine();
+  if (!IndexRows(data, size, tokens.Position, headerLine, doc, error))
+  {
+    doc = Document();
+    return false;
   }
   return true;
 }

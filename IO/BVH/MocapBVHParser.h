@@ -54,6 +54,7 @@ struct Document
   double FrameTime = 0.0;
   std::string FrameTimeText;      // as written, e.g. ".0083333"
   long long DeclaredFrames = -1;  // the Frames: line
+  std::string DeclaredFramesText; // as written, for messages
   std::vector<std::size_t> Rows;  // byte offset of every non-blank motion row
   std::vector<std::size_t> RowLines; // its 1-based line number
   std::vector<std::string> Warnings;
@@ -69,6 +70,13 @@ struct Limits
   int MaxJoints = 100000;
   int MaxNameLength = 1024;
 };
+
+/**
+ * Parse the HIERARCHY and the MOTION header (`Frames:`, `Frame Time:`) only: Rows stays empty.
+ * For publishing a take's shape without reading its motion. Fails as ParseStructure does.
+ */
+MOCAPVTKIOBVH_EXPORT bool ParseHeader(
+  const char* data, std::size_t size, Document& doc, std::string& error, const Limits& limits = {});
 
 /**
  * Parse the HIERARCHY and the MOTION header, and index the motion rows. On failure returns

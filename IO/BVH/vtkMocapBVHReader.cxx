@@ -3,7 +3,6 @@
 #include "MocapBVHKinematics.h"
 #include "MocapBVHParser.h"
 #include "MocapMappedFile.h"
-#include "MocapParallel.h"
 #include "MocapSampleArrays.h"
 #include "MocapTakeArrays.h"
 #include "vtkMocapTake.h"
@@ -11,8 +10,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -22,84 +19,92 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 
 vtkStandardNewMacro(vtkMocapBVHReader);
-
-vtkMocapBVHReader::vtkMocapBVHReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
 
 void vtkMocapBVHReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "FileUnits: " << this->FileUnits << "\n";
-  os << indent << "OutputUnits: " << this->OutputUnits << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }
 
-int vtkMocapBVHReader::RequestData(vtkInformation*, vtkInformationVector**,
-                                   vtkInformationVector* outputVector)
+bool vtkMocapBVHReader::ReadInformation(const std::string& fileName, TakeInformation& information)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
-  this->SetErrorCode(vtkErrorCode::NoError);
-  const std::string& file = this->FileName;
-  auto fail = [&](unsigned long code, const std::string& message)
+  // The hierarchy and the MOTION header are in the first megabytes of any BVH file; when they
+  // are not, or the header claims more frames than the file could hold, the whole file is read
+  // (which also gives the precise message).
+  std::string head;
+  bool wholeFile = false;
+  if (!this->ReadPrefix(fileName, 4 << 20, head, wholeFile))
   {
-    vtkErrorMacro(<< file << ": " << message);
-    this->SetErrorCode(code);
-    output->Initialize();
-    return 0;
-  };
-  if (file.empty())
-  {
-    return fail(vtkErrorCode::NoFileNameError, "no FileName set");
+    return false;
   }
+  mocap::bvh::Document doc;
+  std::string error;
+  const bool ok = mocap::bvh::ParseHeader(head.data(), head.size(), doc, error);
+  std::error_code ec;
+  const double size = static_cast<double>(std::filesystem::file_size(fileName, ec));
+  // a motion value takes at least two bytes (a digit and a separator)
+  const double plausible = ok ? size / (2.0 * doc.ChannelCount) : 0.0;
+  if (wholeFile || !ok || doc.DeclaredFrames < 1 ||
+    static_cast<double>(doc.DeclaredFrames) > plausible)
+  {
+    return this->Superclass::ReadInformation(fileName, information);
+  }
+  information.Frames = static_cast<vtkIdType>(doc.DeclaredFrames);
+  information.Joints = static_cast<int>(doc.Joints.size());
+  information.FrameRate = doc.FrameRate();
+  information.StartTime = 0.0;
+  return true;
+}
 
+bool vtkMocapBVHReader::ReadData(
+  const std::string& file, vtkPolyData* output, const std::vector<vtkDataObject*>&)
+{
   double lengthScale = 1.0;
   std::string units = this->FileUnits;
-  if (!this->OutputUnits.empty() && this->OutputUnits != this->FileUnits)
+  const std::string outputUnits = this->OutputUnits ? this->OutputUnits : "";
+  if (!outputUnits.empty() && outputUnits != this->FileUnits)
   {
     const double from = vtkMocapTake::MillimetresPerUnit(this->FileUnits);
-    const double to = vtkMocapTake::MillimetresPerUnit(this->OutputUnits);
+    const double to = vtkMocapTake::MillimetresPerUnit(outputUnits);
     if (to == 0.0)
     {
-      return fail(vtkErrorCode::UnknownError,
-                  "unknown OutputUnits '" + this->OutputUnits + "' (use mm, cm, m, in or ft)");
+      return this->Fail(
+        UnitsError, "unknown OutputUnits '" + outputUnits + "' (use mm, cm, m, in or ft)");
     }
     if (from == 0.0)
     {
-      return fail(
-        vtkErrorCode::UnknownError,
-        "BVH files do not record their length unit: set FileUnits (--file-units in the programs: "
-        "mm, cm, m, in or ft) to "
-        "convert to " +
-          this->OutputUnits);
+      return this->Fail(UnitsError,
+        this->FileUnits.empty()
+          ? "BVH files do not record their length unit: set FileUnits (--file-units in the "
+            "programs: mm, cm, m, in or ft) to convert to " + outputUnits
+          : "unknown FileUnits '" + this->FileUnits + "' (use mm, cm, m, in or ft)");
     }
     lengthScale = from / to;
-    units = this->OutputUnits;
+    units = outputUnits;
   }
 
   mocap::MappedFile mapped;
   std::string error;
   if (!mapped.Open(file, error))
   {
-    return fail(vtkErrorCode::CannotOpenFileError, error);
+    return this->Fail(vtkErrorCode::CannotOpenFileError, error);
   }
   mocap::bvh::Document doc;
   if (!mocap::bvh::ParseStructure(mapped.Data(), mapped.Size(), doc, error))
   {
-    return fail(vtkErrorCode::FileFormatError, error);
+    return this->Fail(vtkErrorCode::FileFormatError, error);
   }
   for (const std::string& warning : doc.Warnings)
   {
-    vtkWarningMacro(<< file << ": " << warning);
+    this->Warn(warning);
   }
   this->UpdateProgress(0.05);
 
-  const int threads = this->NumberOfThreads > 0 ? this->NumberOfThreads : mocap::DefaultThreads();
+  const int threads = this->GetEffectiveThreads();
   const vtkIdType frames = static_cast<vtkIdType>(doc.Frames());
   const int joints = static_cast<int>(doc.Joints.size());
 
@@ -111,12 +116,12 @@ int vtkMocapBVHReader::RequestData(vtkInformation*, vtkInformationVector**,
   }
   catch (const std::bad_alloc&)
   {
-    return fail(vtkErrorCode::OutOfDiskSpaceError, "not enough memory for the motion rows");
+    return this->Fail(OutOfMemoryError, "not enough memory for the motion rows");
   }
   if (!mocap::bvh::ParseMotion(mapped.Data(), mapped.Size(), doc, motion->GetPointer(0), threads,
-                               error, [this](double p) { this->UpdateProgress(0.05 + 0.6 * p); }))
+                               error, this->ProgressRange(0.05, 0.65)))
   {
-    return fail(vtkErrorCode::FileFormatError, error);
+    return this->Fail(vtkErrorCode::FileFormatError, error);
   }
   // The text is no longer needed: unmapping it before the take is allocated keeps the peak
   // memory at the take's own arrays.
@@ -126,7 +131,7 @@ int vtkMocapBVHReader::RequestData(vtkInformation*, vtkInformationVector**,
   // Forward kinematics writes every position and orientation; only Valid needs filling.
   if (!vtkMocapTake::Initialize(take, frames, joints, true, false))
   {
-    return fail(vtkErrorCode::FileFormatError, "too many frames x joints");
+    return this->Fail(OutOfMemoryError, "too many frames x joints");
   }
   auto* positions = vtkDoubleArray::SafeDownCast(take->GetPoints()->GetData());
   auto* orientations =
@@ -176,6 +181,10 @@ int vtkMocapBVHReader::RequestData(vtkInformation*, vtkInformationVector**,
   vtkMocapTake::SetUpAxis(take, "Y");
   vtkMocapTake::SetSource(take, "BVH", file);
   output->ShallowCopy(take);
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
+}
+
+std::string vtkMocapBVHReader::GetSettingsKey()
+{
+  return this->Superclass::GetSettingsKey() + "|FileUnits=" + this->FileUnits;
 }

@@ -5,11 +5,12 @@
  * Output: a take (see vtkMocapTake) with one joint per ROOT, JOINT and End Site (an End Site
  * is named `<parent>_End`), in the file's depth-first order. Points are the joints' global
  * positions and `Orientation` their global rotations (w, x, y, z), by forward kinematics: a
- * joint's local transform is OFFSET plus its position channels, then its rotation channels
- * composed in the order the file lists them (so "Zrotation Xrotation Yrotation" is Rz*Rx*Ry);
- * an End Site has its parent's rotation. Valid is 1 everywhere. FrameRate is 1/Frame Time,
- * snapped to the integer rate when Frame Time is that rate's period rounded to the digits it
- * was written with. UpAxis is "Y".
+ * joint's local transform is a translation (OFFSET, replaced on each axis that has a position
+ * channel by that channel's value, on the root as on every joint; Documentation/TakeModel.md),
+ * then its rotation channels composed in the order the file lists them (so "Zrotation
+ * Xrotation Yrotation" is Rz*Rx*Ry); an End Site has its parent's rotation. Valid is 1
+ * everywhere. FrameRate is 1/Frame Time, snapped to the integer rate when Frame Time is that
+ * rate's period rounded to the digits it was written with. UpAxis is "Y".
  *
  * So that a writer can reproduce the file, field data also holds `BVH:Offsets` (J x 3, file
  * units), `BVH:Channels` (per joint, the channel names separated by spaces), `BVH:EndSite`
@@ -17,53 +18,51 @@
  * (frames x channels, the motion rows as read).
  *
  * Settings:
- * - FileName: the file to read.
+ * - FileName (vtkMocapTakeReader): the file to read.
  * - FileUnits: the length unit the file's numbers are in ("" unknown, default; "mm", "cm",
  *   "m", "in", "ft"). BVH does not record it.
- * - OutputUnits: the unit to convert positions to ("" keeps the file's numbers, default).
- *   Converting needs FileUnits.
- * - NumberOfThreads: threads for parsing and kinematics (default 0: all cores).
+ * - OutputUnits (vtkMocapTakeReader): the unit to convert positions to ("" keeps the file's
+ *   numbers, default). Converting needs FileUnits.
+ * - NumberOfThreads (vtkMocapTakeReader): threads for parsing and kinematics (default 0: all
+ *   cores).
  *
- * Frames: counts that disagree with the rows are reported as a warning and the rows that are
- * there are read. Any malformed content is an error naming the file and line.
+ * RequestInformation reads the hierarchy and the `Frames:` and `Frame Time:` lines only, and
+ * publishes the frame count, rate, start time 0 and joint count (vtkMocapTake's keys); the
+ * motion rows are read in RequestData. Frames: counts that disagree with the rows are reported
+ * as a warning and the rows that are there are read. Any malformed content (an empty `Frame
+ * Time:` line included) is an error naming the file and line.
  */
 #ifndef vtkMocapBVHReader_h
 #define vtkMocapBVHReader_h
 
 #include "MocapVTKIOBVHModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeReader.h"
 
 #include <string> // for std::string
 
-class MOCAPVTKIOBVH_EXPORT vtkMocapBVHReader : public vtkPolyDataAlgorithm
+class MOCAPVTKIOBVH_EXPORT vtkMocapBVHReader : public vtkMocapTakeReader
 {
 public:
   static vtkMocapBVHReader* New();
-  vtkTypeMacro(vtkMocapBVHReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapBVHReader, vtkMocapTakeReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
-
+  ///@{
+  /// The length unit of the file's numbers ("" unknown, the default).
   vtkSetStdStringFromCharMacro(FileUnits);
   vtkGetCharFromStdStringMacro(FileUnits);
-
-  vtkSetStdStringFromCharMacro(OutputUnits);
-  vtkGetCharFromStdStringMacro(OutputUnits);
-
-  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
-  vtkGetMacro(NumberOfThreads, int);
+  ///@}
 
 protected:
-  vtkMocapBVHReader();
+  vtkMocapBVHReader() = default;
   ~vtkMocapBVHReader() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool ReadInformation(const std::string& fileName, TakeInformation& information) override;
+  bool ReadData(const std::string& fileName, vtkPolyData* take,
+    const std::vector<vtkDataObject*>& outputs) override;
+  std::string GetSettingsKey() override;
 
-  std::string FileName;
   std::string FileUnits;
-  std::string OutputUnits;
-  int NumberOfThreads = 0;
 
 private:
   vtkMocapBVHReader(const vtkMocapBVHReader&) = delete;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -589,6 +590,7 @@ bool ParseHeaderAndParameters(const std::uint8_t* data, std::size_t size, File& 
     }
     p = next;
   }
+  file.ParameterEnd = lastEnd;
   if (lastEnd > declaredEnd)
   {
     warnings.push_back("the parameter section runs to byte " + std::to_string(lastEnd) +
@@ -664,6 +666,15 @@ bool ComputeLayout(const File& file, std::uint64_t fileSize, Layout& layout, std
     error = "POINT:SCALE is not a finite number";
     return false;
   }
+  // A scale of 0 says nothing of the data format (its sign does), and integer coordinates
+  // times 0 would all be 0: the header's scale, or the data section's size, decides below.
+  bool scaleZero = layout.Scale == 0.0;
+  if (scaleZero && Finite(h.Scale) && h.Scale != 0.0f)
+  {
+    warnings.push_back("POINT:SCALE is 0: using the header's scale " + std::to_string(h.Scale));
+    layout.Scale = h.Scale;
+    scaleZero = false;
+  }
   layout.IsFloat = layout.Scale < 0;
 
   double rate = file.Number("POINT", "RATE", h.FrameRate);
@@ -684,12 +695,15 @@ bool ComputeLayout(const File& file, std::uint64_t fileSize, Layout& layout, std
   layout.PointRate = rate;
 
   // Data start: POINT:DATA_START preferred over the header when it points inside the file.
+  // Neither may point into the header or the parameter section.
+  const std::uint64_t firstFree =
+    std::max<std::uint64_t>(2, (file.ParameterEnd + BlockSize - 1) / BlockSize + 1);
   const Record* ds = file.Find("POINT", "DATA_START");
   std::uint64_t block = h.DataStart;
   if (ds && ds->Type == Int16 && ds->Count() > 0)
   {
     const std::uint64_t pblock = UnsignedCount(ds);
-    if (pblock >= 2 && (pblock - 1) * BlockSize <= fileSize)
+    if (pblock >= firstFree && (pblock - 1) * BlockSize <= fileSize)
     {
       if (pblock != h.DataStart)
       {
@@ -699,11 +713,26 @@ bool ComputeLayout(const File& file, std::uint64_t fileSize, Layout& layout, std
       }
       block = pblock;
     }
+    else if (pblock >= 2 && pblock < firstFree)
+    {
+      warnings.push_back("POINT:DATA_START (block " + std::to_string(pblock) +
+        ") points into the parameter section: using the header's data start (block " +
+        std::to_string(h.DataStart) + ")");
+    }
   }
   if (block < 2)
   {
     error = "the data section starts at block " + std::to_string(block) +
       ", which is not after the header";
+    return false;
+  }
+  if (block < firstFree)
+  {
+    error = "the data section starts at block " + std::to_string(block) + " (byte " +
+      std::to_string((block - 1) * BlockSize) + "), inside the parameter section, which runs to " +
+      "byte " + std::to_string(file.ParameterEnd) + " (header word 9 and POINT:DATA_START are " +
+      std::to_string(h.DataStart) + " and " +
+      (ds && ds->Count() > 0 ? std::to_string(UnsignedCount(ds)) : std::string("absent")) + ")";
     return false;
   }
   layout.DataOffset = (block - 1) * BlockSize;
@@ -832,13 +861,31 @@ bool ComputeLayout(const File& file, std::uint64_t fileSize, Layout& layout, std
                                  : std::max<std::uint32_t>(1, h.FirstFrame);
 
   const std::size_t words = 4 * layout.Points + channels * layout.AnalogSamplesPerFrame;
+  const std::uint64_t room = fileSize > layout.DataOffset ? fileSize - layout.DataOffset : 0;
+  if (scaleZero && layout.Points > 0)
+  {
+    // Only a float file can hold coordinates with a scale of 0: it is one when the data
+    // section holds the declared frames as floats.
+    if (declared == 0 || declared * words * 4 > room)
+    {
+      error = "POINT:SCALE is 0 (and so is the header's): integer coordinates would all be 0, "
+              "and the data section (" +
+        std::to_string(room) + " bytes) does not hold the " + std::to_string(declared) +
+        " declared frames as floats";
+      return false;
+    }
+    warnings.push_back("POINT:SCALE is 0: the data section holds the " +
+      std::to_string(declared) +
+      " declared frames as floats, so the file is read as a float file (residuals unscaled)");
+    layout.IsFloat = true;
+    layout.Scale = -1.0;
+  }
   layout.FrameBytes = words * (layout.IsFloat ? 4 : 2);
   if (layout.FrameBytes == 0)
   {
     layout.Frames = 0;
     return true;
   }
-  const std::uint64_t room = fileSize > layout.DataOffset ? fileSize - layout.DataOffset : 0;
   const std::uint64_t available = room / layout.FrameBytes;
   if (declared > available)
   {
@@ -852,29 +899,52 @@ bool ComputeLayout(const File& file, std::uint64_t fileSize, Layout& layout, std
   return true;
 }
 
-std::vector<Event> Events(const File& file)
+namespace
+{
+// The events of group `group` (EVENT, as the C3D User Guide has it, or EVENTS, as BKIN
+// Dexterit-E writes): TIMES as 2 x N (minutes, seconds) or as N seconds; USED, or as many
+// as TIMES holds.
+std::vector<Event> GroupEvents(const File& file, const std::string& group)
 {
   std::vector<Event> events;
-  const Record* times = file.Find("EVENT", "TIMES");
-  std::size_t used = static_cast<std::size_t>(std::max(0.0, file.Number("EVENT", "USED", 0.0)));
-  if (times && times->Type == Float && used > 0)
+  const Record* times = file.Find(group, "TIMES");
+  if (!times || times->Type != Float || times->Count() == 0)
   {
-    used = std::min(used, times->Count() / 2);
-    const auto labels = file.ConcatenatedStrings("EVENT", "LABELS");
-    const auto contexts = file.ConcatenatedStrings("EVENT", "CONTEXTS");
-    const auto descriptions = file.ConcatenatedStrings("EVENT", "DESCRIPTIONS");
-    for (std::size_t i = 0; i < used; ++i)
-    {
-      Event e;
-      e.Label = i < labels.size() ? labels[i] : std::string();
-      e.Context = i < contexts.size() ? contexts[i] : std::string();
-      e.Description = i < descriptions.size() ? descriptions[i] : std::string();
-      // TIMES is 2 x N: minutes, then seconds.
-      e.Time = times->Number(2 * i) * 60.0 + times->Number(2 * i + 1);
-      events.push_back(e);
-    }
     return events;
   }
+  const bool minutesAndSeconds = times->Dimensions.size() == 2 && times->Dimensions[0] == 2;
+  const std::size_t available = minutesAndSeconds ? times->Count() / 2 : times->Count();
+  const double usedValue = file.Number(group, "USED", static_cast<double>(available));
+  std::size_t used = usedValue > 0 ? static_cast<std::size_t>(usedValue) : 0;
+  used = std::min(used, available);
+  const auto labels = file.ConcatenatedStrings(group, "LABELS");
+  const auto contexts = file.ConcatenatedStrings(group, "CONTEXTS");
+  const auto descriptions = file.ConcatenatedStrings(group, "DESCRIPTIONS");
+  for (std::size_t i = 0; i < used; ++i)
+  {
+    Event e;
+    e.Label = i < labels.size() ? labels[i] : std::string();
+    e.Context = i < contexts.size() ? contexts[i] : std::string();
+    e.Description = i < descriptions.size() ? descriptions[i] : std::string();
+    e.Time = minutesAndSeconds ? times->Number(2 * i) * 60.0 + times->Number(2 * i + 1)
+                               : times->Number(i);
+    events.push_back(e);
+  }
+  return events;
+}
+} // namespace
+
+std::vector<Event> Events(const File& file)
+{
+  for (const char* group : { "EVENT", "EVENTS" })
+  {
+    std::vector<Event> events = GroupEvents(file, group);
+    if (!events.empty())
+    {
+      return events;
+    }
+  }
+  std::vector<Event> events;
   for (int i = 0; i < file.Head.EventCount && i < MaxHeaderEvents; ++i)
   {
     Event e;
@@ -1024,21 +1094,26 @@ std::size_t Decode(const Reader& rd, const Layout& layout, const std::uint8_t* b
 
 std::vector<std::string> UniqueLabels(std::vector<std::string> labels)
 {
-  std::set<std::string> seen(labels.begin(), labels.end());
+  // One pass with a next-suffix counter per label: 65535 equal labels (a hostile ANALOG:USED)
+  // cost n log n, not n squared.
+  std::set<std::string> taken(labels.begin(), labels.end());
   std::set<std::string> used;
+  std::map<std::string, int> nextSuffix;
   for (auto& label : labels)
   {
-    if (!used.insert(label).second)
+    if (used.insert(label).second)
     {
-      int k = 2;
-      while (seen.count(label + "_" + std::to_string(k)) ||
-             used.count(label + "_" + std::to_string(k)))
-      {
-        ++k;
-      }
-      label += "_" + std::to_string(k);
-      used.insert(label);
+      continue;
     }
+    int& k = nextSuffix.emplace(label, 2).first->second;
+    std::string candidate = label + "_" + std::to_string(k);
+    while (taken.count(candidate) || used.count(candidate))
+    {
+      candidate = label + "_" + std::to_string(++k);
+    }
+    ++k;
+    label = candidate;
+    used.insert(label);
   }
   return labels;
 }

@@ -104,6 +104,8 @@ struct MOCAPVTKIOC3D_EXPORT File
   Header Head;
   Processor Proc = Processor::Intel;
   std::vector<Record> Records; ///< groups and parameters in file order
+  /// Byte offset just past the last parameter record; 0 for a model that was not parsed.
+  std::size_t ParameterEnd = 0;
 
   const Record* FindGroup(const std::string& group) const;
   const Record* Find(const std::string& group, const std::string& name) const;
@@ -164,7 +166,8 @@ MOCAPVTKIOC3D_EXPORT bool ParseHeaderAndParameters(const std::uint8_t* data, std
 MOCAPVTKIOC3D_EXPORT bool ComputeLayout(const File& file, std::uint64_t fileSize, Layout& layout,
                                         std::string& error, std::vector<std::string>& warnings);
 
-/// Events of the EVENT group when it defines any, otherwise the header's events.
+/// Events of the EVENT group when it defines any, else of an EVENTS group (BKIN Dexterit-E),
+/// otherwise the header's events.
 MOCAPVTKIOC3D_EXPORT std::vector<Event> Events(const File& file);
 
 /// Marker labels (POINT:LABELS, LABELS2...), exactly `count` of them, trimmed; a missing label

@@ -16,45 +16,29 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 
 namespace fs = std::filesystem;
 
-struct vtkMocapC3DReader::Internals
-{
-  std::string ParsedFile;
-  fs::file_time_type Time;
-  std::uint64_t Size = 0;
-  bool Valid = false;
-  mocap::c3d::File Model;
-  mocap::c3d::Layout Shape;
-  std::string Error;
-  unsigned long ErrorCode = vtkErrorCode::NoError;
-};
-
 vtkStandardNewMacro(vtkMocapC3DReader);
 
 vtkMocapC3DReader::vtkMocapC3DReader()
-  : Internal(new Internals)
 {
-  this->SetNumberOfInputPorts(0);
   this->SetNumberOfOutputPorts(2);
 }
-
-vtkMocapC3DReader::~vtkMocapC3DReader() = default;
 
 void vtkMocapC3DReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "ReadAnalog: " << (this->ReadAnalog ? "on" : "off") << "\n";
 }
 
@@ -90,102 +74,6 @@ bool vtkMocapC3DReader::CanReadFile(const char* path)
   in.seekg(static_cast<std::streamoff>((head[0] - 1) * mocap::c3d::BlockSize + 3));
   char proc = 0;
   return in.get(proc) && proc >= 84 && proc <= 86;
-}
-
-bool vtkMocapC3DReader::Parse()
-{
-  Internals& in = *this->Internal;
-  const std::string& file = this->FileName;
-  in.Error.clear();
-  in.ErrorCode = vtkErrorCode::NoError;
-  std::error_code ec;
-  if (file.empty())
-  {
-    in.Valid = false;
-    in.Error = "no FileName set";
-    in.ErrorCode = vtkErrorCode::NoFileNameError;
-    return false;
-  }
-  if (!fs::exists(file, ec))
-  {
-    in.Valid = false;
-    in.Error = "no such file";
-    in.ErrorCode = vtkErrorCode::CannotOpenFileError;
-    return false;
-  }
-  if (fs::is_directory(file, ec))
-  {
-    in.Valid = false;
-    in.Error = "is a directory, not a C3D file";
-    in.ErrorCode = vtkErrorCode::CannotOpenFileError;
-    return false;
-  }
-  const std::uint64_t size = fs::file_size(file, ec);
-  const fs::file_time_type time = fs::last_write_time(file, ec);
-  if (in.Valid && in.ParsedFile == file && in.Size == size && in.Time == time)
-  {
-    return true; // parsed already; nothing changed
-  }
-  in.Valid = false;
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream)
-  {
-    in.Error = "cannot open the file for reading";
-    in.ErrorCode = vtkErrorCode::CannotOpenFileError;
-    return false;
-  }
-  std::vector<std::uint8_t> prefix(
-    static_cast<std::size_t>(std::min<std::uint64_t>(size, mocap::c3d::MaxPrefixBytes)));
-  if (!prefix.empty() && !stream.read(reinterpret_cast<char*>(prefix.data()), prefix.size()))
-  {
-    in.Error = "cannot read the first " + std::to_string(prefix.size()) + " bytes";
-    in.ErrorCode = vtkErrorCode::PrematureEndOfFileError;
-    return false;
-  }
-  std::vector<std::string> warnings;
-  if (!mocap::c3d::ParseHeaderAndParameters(
-        prefix.data(), prefix.size(), in.Model, in.Error, warnings) ||
-    !mocap::c3d::ComputeLayout(in.Model, size, in.Shape, in.Error, warnings))
-  {
-    in.ErrorCode = vtkErrorCode::FileFormatError;
-    return false;
-  }
-  for (const auto& w : warnings)
-  {
-    vtkWarningMacro(<< file << ": " << w);
-  }
-  in.ParsedFile = file;
-  in.Size = size;
-  in.Time = time;
-  in.Valid = true;
-  return true;
-}
-
-void vtkMocapC3DReader::Fail(
-  vtkInformationVector* outputVector, const std::string& message, unsigned long code)
-{
-  vtkErrorMacro(<< this->FileName << ": " << message);
-  this->SetErrorCode(code);
-  if (vtkPolyData* take = vtkPolyData::GetData(outputVector, 0))
-  {
-    take->Initialize();
-  }
-  if (vtkTable* table = vtkTable::GetData(outputVector, 1))
-  {
-    table->Initialize();
-  }
-}
-
-int vtkMocapC3DReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  this->SetErrorCode(vtkErrorCode::NoError);
-  if (!this->Parse())
-  {
-    this->Fail(outputVector, this->Internal->Error, this->Internal->ErrorCode);
-    return 0;
-  }
-  return 1;
 }
 
 namespace
@@ -226,6 +114,32 @@ std::string JoinedString(const mocap::c3d::File& model, const char* group, const
   return s;
 }
 
+// Header, parameters and layout of `file` (of `size` bytes), from its first blocks.
+bool ParseModel(const std::string& file, std::uint64_t size, mocap::c3d::File& model,
+  mocap::c3d::Layout& shape, std::string& error, std::vector<std::string>& warnings,
+  unsigned long& code)
+{
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream)
+  {
+    error = "cannot open the file for reading";
+    code = vtkErrorCode::CannotOpenFileError;
+    return false;
+  }
+  std::vector<std::uint8_t> prefix(
+    static_cast<std::size_t>(std::min<std::uint64_t>(size, mocap::c3d::MaxPrefixBytes)));
+  if (!prefix.empty() && !stream.read(reinterpret_cast<char*>(prefix.data()), prefix.size()))
+  {
+    error = "cannot read the first " + std::to_string(prefix.size()) + " bytes";
+    code = vtkErrorCode::PrematureEndOfFileError;
+    return false;
+  }
+  code = vtkErrorCode::FileFormatError;
+  return mocap::c3d::ParseHeaderAndParameters(prefix.data(), prefix.size(), model, error,
+           warnings) &&
+    mocap::c3d::ComputeLayout(model, size, shape, error, warnings);
+}
+
 void AddStrings(vtkFieldData* fd, const char* name, const std::vector<std::string>& values)
 {
   vtkNew<vtkStringArray> a;
@@ -239,21 +153,45 @@ void AddStrings(vtkFieldData* fd, const char* name, const std::vector<std::strin
 }
 } // namespace
 
-int vtkMocapC3DReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+bool vtkMocapC3DReader::ReadInformation(const std::string& file, TakeInformation& information)
 {
-  vtkPolyData* take = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* table = vtkTable::GetData(outputVector, 1);
-  take->Initialize();
-  table->Initialize();
-  if (!this->Internal->Valid && !this->Parse())
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(file, ec);
+  mocap::c3d::File model;
+  mocap::c3d::Layout shape;
+  std::string error;
+  std::vector<std::string> warnings; // reported once, by ReadData
+  unsigned long code = vtkErrorCode::NoError;
+  if (!ParseModel(file, size, model, shape, error, warnings, code))
   {
-    this->Fail(outputVector, this->Internal->Error, this->Internal->ErrorCode);
-    return 0;
+    return this->Fail(code, error);
   }
-  const mocap::c3d::File& model = this->Internal->Model;
-  const mocap::c3d::Layout& shape = this->Internal->Shape;
-  const std::string& file = this->FileName;
+  information.Frames = static_cast<vtkIdType>(shape.Frames);
+  information.Joints = static_cast<int>(shape.Points);
+  information.FrameRate = shape.PointRate;
+  information.StartTime = (static_cast<double>(shape.FirstFrame) - 1.0) / shape.PointRate;
+  return true;
+}
+
+bool vtkMocapC3DReader::ReadData(
+  const std::string& file, vtkPolyData* take, const std::vector<vtkDataObject*>& outputs)
+{
+  vtkTable* table = outputs.size() > 1 ? vtkTable::SafeDownCast(outputs[1]) : nullptr;
+  if (!table)
+  {
+    return this->Fail(vtkErrorCode::UnknownError, "output port 1 is not a vtkTable");
+  }
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(file, ec);
+  mocap::c3d::File model;
+  mocap::c3d::Layout shape;
+  std::string error;
+  std::vector<std::string> warnings;
+  unsigned long code = vtkErrorCode::NoError;
+  if (!ParseModel(file, size, model, shape, error, warnings, code))
+  {
+    return this->Fail(code, error);
+  }
   const std::size_t F = shape.Frames;
   const std::size_t P = shape.Points;
   const vtkIdType samples = static_cast<vtkIdType>(F * P);
@@ -261,10 +199,12 @@ int vtkMocapC3DReader::RequestData(
   const std::size_t C = analog ? shape.AnalogChannels : 0;
   const std::size_t S = shape.AnalogSamplesPerFrame;
 
-  std::vector<std::string> warnings;
   const auto labels = mocap::c3d::PointLabels(model, P, warnings);
-  const auto analogLabels =
-    mocap::c3d::UniqueLabels(mocap::c3d::AnalogLabels(model, C, warnings));
+  // Unique among themselves and against the table's Time column.
+  std::vector<std::string> analogLabels = mocap::c3d::AnalogLabels(model, C, warnings);
+  analogLabels.insert(analogLabels.begin(), "Time");
+  analogLabels = mocap::c3d::UniqueLabels(analogLabels);
+  analogLabels.erase(analogLabels.begin());
 
   // Allocate the take's arrays once; the decoder writes straight into them.
   vtkMocapTake::Initialize(take, 0, static_cast<int>(P), false);
@@ -285,7 +225,6 @@ int vtkMocapC3DReader::RequestData(
   for (std::size_t c = 0; c < C; ++c)
   {
     auto column = vtkSmartPointer<vtkDoubleArray>::New();
-    column->SetName(analogLabels[c].c_str());
     column->SetNumberOfValues(static_cast<vtkIdType>(F * S));
     out.Analog.push_back(column->GetPointer(0));
     columns.push_back(column);
@@ -305,13 +244,9 @@ int vtkMocapC3DReader::RequestData(
       if (!stream.read(reinterpret_cast<char*>(buffer.data()),
             static_cast<std::streamsize>(n * shape.FrameBytes)))
       {
-        take->Initialize();
-        this->Fail(outputVector,
+        return this->Fail(vtkErrorCode::PrematureEndOfFileError,
           "cannot read frame " + std::to_string(f) + " at byte " +
-            std::to_string(shape.DataOffset + f * shape.FrameBytes) + " (file changed?)",
-          vtkErrorCode::PrematureEndOfFileError);
-        this->Internal->Valid = false;
-        return 0;
+            std::to_string(shape.DataOffset + f * shape.FrameBytes) + " (file changed?)");
       }
       nonFinite += mocap::c3d::DecodeFrames(model, shape, buffer.data(), n, f, out);
       this->UpdateProgress(static_cast<double>(f + n) / static_cast<double>(F));
@@ -322,9 +257,33 @@ int vtkMocapC3DReader::RequestData(
     warnings.push_back(std::to_string(nonFinite) +
       " samples have a valid residual but non-finite coordinates: stored as missing");
   }
+  // No capture volume is a hundred kilometres wide (1e8 mm; 1e8 m is absurder still): such
+  // values come from a misread data section (a wrong DATA_START or SCALE), so say so.
+  {
+    const double* xyz = out.Points;
+    std::size_t far = 0;
+    double largest = 0.0;
+    for (std::size_t i = 0; i < 3 * F * P; ++i)
+    {
+      const double a = std::fabs(xyz[i]);
+      if (a > 1e8) // NaN (missing) compares false
+      {
+        ++far;
+        largest = std::max(largest, a);
+      }
+    }
+    if (far > 0)
+    {
+      std::ostringstream text;
+      text << far << " coordinates are beyond 1e8 " << JoinedString(model, "POINT", "UNITS")
+           << " (the largest " << largest << "): the data section is probably misread (check "
+           << "POINT:DATA_START and POINT:SCALE)";
+      warnings.push_back(text.str());
+    }
+  }
   for (const auto& w : warnings)
   {
-    vtkWarningMacro(<< file << ": " << w);
+    this->Warn(w);
   }
 
   take->SetPoints(points);
@@ -339,6 +298,21 @@ int vtkMocapC3DReader::RequestData(
   vtkMocapTake::SetUnits(take, JoinedString(model, "POINT", "UNITS"));
   vtkMocapTake::SetUpAxis(take, UpAxisFromScreen(model));
   vtkMocapTake::SetSource(take, "C3D", file);
+  if (P == 0)
+  {
+    // An analog-only file: the take has no markers, and its frames are the analog data's
+    // (FrameTimes gives a take with no joints its frame count).
+    vtkNew<vtkDoubleArray> frameTimes;
+    frameTimes->SetName("FrameTimes");
+    frameTimes->SetNumberOfValues(static_cast<vtkIdType>(F));
+    const double start = (static_cast<double>(shape.FirstFrame) - 1.0) / shape.PointRate;
+    for (std::size_t f = 0; f < F; ++f)
+    {
+      frameTimes->SetValue(static_cast<vtkIdType>(f),
+                           start + static_cast<double>(f) / shape.PointRate);
+    }
+    take->GetFieldData()->AddArray(frameTimes);
+  }
 
   vtkFieldData* fd = take->GetFieldData();
   mocap::c3d::StoreParameters(model, fd);
@@ -386,9 +360,13 @@ int vtkMocapC3DReader::RequestData(
       time->SetValue(i, start + static_cast<double>(i) / rate);
     }
     table->AddColumn(time);
-    for (auto& column : columns)
+    // Added without a name, then named: vtkFieldData::AddArray looks for an array of the same
+    // name first, which made 65535 channels (a hostile ANALOG:USED) quadratic. The labels are
+    // unique already (UniqueLabels).
+    for (std::size_t c = 0; c < C; ++c)
     {
-      table->AddColumn(column);
+      table->AddColumn(columns[c]);
+      columns[c]->SetName(analogLabels[c].c_str());
     }
     auto units = model.ConcatenatedStrings("ANALOG", "UNITS");
     auto descriptions = model.ConcatenatedStrings("ANALOG", "DESCRIPTIONS");
@@ -397,5 +375,11 @@ int vtkMocapC3DReader::RequestData(
     AddStrings(table->GetFieldData(), "Units", units);
     AddStrings(table->GetFieldData(), "Descriptions", descriptions);
   }
-  return 1;
+  return true;
+}
+
+std::string vtkMocapC3DReader::GetSettingsKey()
+{
+  return this->Superclass::GetSettingsKey() +
+    "|ReadAnalog=" + std::string(this->ReadAnalog ? "1" : "0");
 }

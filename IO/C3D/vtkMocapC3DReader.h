@@ -23,31 +23,30 @@
  * vtkWarningMacro and the reader delivers what is really there. A file that cannot be read
  * gives vtkErrorMacro (naming the file and the byte offset), an error code and empty outputs.
  *
- * Settings: FileName (none); ReadAnalog (true: fill port 1; false leaves it empty).
+ * RequestInformation reads the header and the parameter section only (at most 255 blocks) and
+ * publishes the take's frame count (the complete frames the file holds), rate, start time and
+ * marker count (vtkMocapTake's keys); the data section is read in RequestData.
+ *
+ * Settings: FileName (none; vtkMocapTakeReader); OutputUnits ("" keeps POINT:UNITS; the points
+ * and `Residual` are converted); ReadAnalog (true: fill port 1; false leaves it empty).
  */
 #ifndef vtkMocapC3DReader_h
 #define vtkMocapC3DReader_h
 
 #include "MocapVTKIOC3DModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeReader.h"
 
-#include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkTable;
 
-class MOCAPVTKIOC3D_EXPORT vtkMocapC3DReader : public vtkPolyDataAlgorithm
+class MOCAPVTKIOC3D_EXPORT vtkMocapC3DReader : public vtkMocapTakeReader
 {
 public:
   static vtkMocapC3DReader* New();
-  vtkTypeMacro(vtkMocapC3DReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapC3DReader, vtkMocapTakeReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// The C3D file to read.
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
-  ///@}
 
   ///@{
   /// Whether to read the analog channels into output port 1 (default true).
@@ -64,26 +63,19 @@ public:
 
 protected:
   vtkMocapC3DReader();
-  ~vtkMocapC3DReader() override;
+  ~vtkMocapC3DReader() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+  bool ReadInformation(const std::string& fileName, TakeInformation& information) override;
+  bool ReadData(const std::string& fileName, vtkPolyData* take,
+    const std::vector<vtkDataObject*>& outputs) override;
+  std::string GetSettingsKey() override;
 
-  std::string FileName;
   bool ReadAnalog = true;
 
 private:
   vtkMocapC3DReader(const vtkMocapC3DReader&) = delete;
   void operator=(const vtkMocapC3DReader&) = delete;
-
-  bool Parse();
-  void Fail(vtkInformationVector* outputVector, const std::string& message, unsigned long code);
-
-  struct Internals;
-  std::unique_ptr<Internals> Internal;
 };
 
 #endif

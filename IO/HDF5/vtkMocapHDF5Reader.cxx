@@ -21,6 +21,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <sys/stat.h>
@@ -296,11 +297,62 @@ bool ReadCounts(h5::Id group, std::int64_t& frames, std::int64_t& joints, std::s
   }
   return true;
 }
+
+// The group of take `name` in `file`, checked to be a take, with its frame and joint counts.
+h5::Handle OpenTakeGroup(h5::Id file, const std::string& name, std::int64_t& frames,
+  std::int64_t& joints, std::string& error)
+{
+  h5::ErrorScope quiet;
+  const std::string where = "take '" + name + "' ";
+  const std::string path = std::string(h5::TakesGroup) + "/" + name;
+  H5O_info_t info;
+  if (H5Oget_info_by_name(file, path.c_str(), &info, H5P_DEFAULT) < 0 ||
+    info.type != H5O_TYPE_GROUP)
+  {
+    H5Eclear2(H5E_DEFAULT);
+    error = where + "is not a group";
+    return h5::Handle();
+  }
+  h5::Handle group(H5Gopen2(file, path.c_str(), H5P_DEFAULT));
+  if (!group.Valid() || !ReadCounts(group.Get(), frames, joints, error))
+  {
+    error = where + error;
+    return h5::Handle();
+  }
+  return group;
+}
+
+// A double attribute of a take group ("frame_rate", "start_time"), `fallback` when absent.
+double DoubleAttribute(h5::Id group, const char* name, double fallback)
+{
+  if (!h5::HasAttribute(group, name))
+  {
+    return fallback;
+  }
+  h5::ErrorScope quiet;
+  double value = fallback;
+  const hid_t attribute = H5Aopen(group, name, H5P_DEFAULT);
+  if (attribute >= 0)
+  {
+    const hid_t space = H5Aget_space(attribute);
+    const bool scalar = space >= 0 && H5Sget_simple_extent_npoints(space) == 1;
+    if (!scalar || H5Aread(attribute, H5T_NATIVE_DOUBLE, &value) < 0 || !std::isfinite(value))
+    {
+      value = fallback;
+    }
+    if (space >= 0)
+    {
+      H5Sclose(space);
+    }
+    H5Aclose(attribute);
+  }
+  H5Eclear2(H5E_DEFAULT);
+  return value;
+}
 } // namespace
 
 vtkMocapHDF5Reader::vtkMocapHDF5Reader()
 {
-  this->SetNumberOfInputPorts(0);
   this->SetNumberOfOutputPorts(2);
   this->TakeNames = vtkSmartPointer<vtkStringArray>::New();
   this->TakeNames->SetName("TakeNames");
@@ -308,14 +360,12 @@ vtkMocapHDF5Reader::vtkMocapHDF5Reader()
 
 vtkMocapHDF5Reader::~vtkMocapHDF5Reader()
 {
-  this->SetFileName(nullptr);
   this->SetTakeName(nullptr);
 }
 
 void vtkMocapHDF5Reader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "TakeName: " << (this->TakeName ? this->TakeName : "") << "\n";
   os << indent << "CurrentTakeName: " << this->CurrentTakeName << "\n";
   os << indent << "Takes in file: " << this->TakeNames->GetNumberOfValues() << "\n";
@@ -323,17 +373,12 @@ void vtkMocapHDF5Reader::PrintSelf(ostream& os, vtkIndent indent)
 
 int vtkMocapHDF5Reader::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
-  {
-    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
-    return 1;
-  }
   if (port == 1)
   {
     info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
     return 1;
   }
-  return 0;
+  return this->Superclass::FillOutputPortInformation(port, info);
 }
 
 vtkStringArray* vtkMocapHDF5Reader::GetTakeNames()
@@ -366,77 +411,22 @@ bool vtkMocapHDF5Reader::ListTakes(const char* fileName, vtkStringArray* names)
   return true;
 }
 
-std::string vtkMocapHDF5Reader::FileKey() const
+bool vtkMocapHDF5Reader::ReadInformation(const std::string& fileName, TakeInformation& information)
 {
-  struct stat info;
-  if (!this->FileName || ::stat(this->FileName, &info) != 0 || !S_ISREG(info.st_mode))
-  {
-    return std::string();
-  }
-  return std::to_string(info.st_dev) + ":" + std::to_string(info.st_ino) + ":" +
-    std::to_string(info.st_size) + ":" + std::to_string(info.st_mtim.tv_sec) + "." +
-    std::to_string(info.st_mtim.tv_nsec) + "|" + this->FileName + "|" +
-    (this->TakeName ? this->TakeName : "");
-}
-
-void vtkMocapHDF5Reader::Fail(vtkInformationVector* outputVector, unsigned long code,
-                              const std::string& message)
-{
-  this->LastError = std::string(this->FileName ? this->FileName : "") + ": " + message;
-  vtkErrorMacro(<< this->LastError);
-  this->SetErrorCode(code);
-  this->InformationKey.clear();
-  this->DataKey.clear();
-  this->CachedTake = nullptr;
-  this->CachedAnalog = nullptr;
-  if (outputVector)
-  {
-    for (int port = 0; port < 2; ++port)
-    {
-      vtkInformation* info = outputVector->GetInformationObject(port);
-      vtkDataObject* output = info ? info->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
-      if (output)
-      {
-        output->Initialize();
-      }
-    }
-  }
-}
-
-int vtkMocapHDF5Reader::RequestInformation(vtkInformation*, vtkInformationVector**,
-                                           vtkInformationVector* outputVector)
-{
-  this->SetErrorCode(vtkErrorCode::NoError);
-  this->LastError.clear();
-  if (!this->FileName || !*this->FileName)
-  {
-    this->TakeNames->Initialize();
-    this->Fail(outputVector, vtkErrorCode::NoFileNameError, "no FileName was set");
-    return 0;
-  }
-  const std::string key = this->FileKey();
-  if (!key.empty() && key == this->InformationKey)
-  {
-    return 1;
-  }
-  this->InformationKey.clear();
   this->TakeNames->Initialize();
   this->CurrentTakeName.clear();
-
   std::string version;
   std::string error;
-  h5::Handle file = h5::OpenTakeFile(this->FileName, version, error);
+  h5::Handle file = h5::OpenTakeFile(fileName.c_str(), version, error);
   std::vector<std::string> names;
   if (!file.Valid() || !h5::ListTakes(file.Get(), names, error))
   {
-    this->Fail(outputVector, ErrorCodeFor(this->FileName), error);
-    return 0;
+    return this->Fail(ErrorCodeFor(fileName), error);
   }
   for (const auto& name : names)
   {
     this->TakeNames->InsertNextValue(name);
   }
-
   const std::string wanted = this->TakeName ? this->TakeName : "";
   if (wanted.empty())
   {
@@ -454,16 +444,30 @@ int vtkMocapHDF5Reader::RequestInformation(vtkInformation*, vtkInformationVector
     {
       list += (list.empty() ? "" : ", ") + name;
     }
-    this->Fail(outputVector, vtkErrorCode::FileFormatError,
-               "it has no take named '" + wanted +
-                 "' (it holds: " + (list.empty() ? "none" : list) + ")");
-    return 0;
+    return this->Fail(vtkErrorCode::FileFormatError,
+      "it has no take named '" + wanted + "' (it holds: " + (list.empty() ? "none" : list) + ")");
   }
-  this->InformationKey = key;
-  return 1;
+  if (this->CurrentTakeName.empty())
+  {
+    return true; // nothing to describe
+  }
+  // The take's shape from its group's attributes: no dataset is read.
+  std::int64_t frames = 0;
+  std::int64_t joints = 0;
+  h5::Handle group = OpenTakeGroup(file.Get(), this->CurrentTakeName, frames, joints, error);
+  if (!group.Valid())
+  {
+    return this->Fail(vtkErrorCode::FileFormatError, error);
+  }
+  information.Frames = static_cast<vtkIdType>(frames);
+  information.Joints = static_cast<int>(joints);
+  information.FrameRate = DoubleAttribute(group.Get(), h5::schema::FrameRate, 0.0);
+  information.StartTime = DoubleAttribute(group.Get(), h5::schema::StartTime, 0.0);
+  return true;
 }
 
-bool vtkMocapHDF5Reader::ReadTake(std::string& error)
+bool vtkMocapHDF5Reader::ReadTake(
+  const std::string& fileName, vtkPolyData* take, vtkTable* analog, std::string& error)
 {
   if (this->CurrentTakeName.empty())
   {
@@ -472,32 +476,21 @@ bool vtkMocapHDF5Reader::ReadTake(std::string& error)
   }
   const std::string where = "take '" + this->CurrentTakeName + "' ";
   std::string version;
-  h5::Handle file = h5::OpenTakeFile(this->FileName, version, error);
+  h5::Handle file = h5::OpenTakeFile(fileName.c_str(), version, error);
   if (!file.Valid())
   {
     return false;
   }
   h5::ErrorScope quiet;
-  const std::string path = std::string(h5::TakesGroup) + "/" + this->CurrentTakeName;
-  H5O_info_t info;
-  if (H5Oget_info_by_name(file.Get(), path.c_str(), &info, H5P_DEFAULT) < 0 ||
-      info.type != H5O_TYPE_GROUP)
-  {
-    H5Eclear2(H5E_DEFAULT);
-    error = where + "is not a group";
-    return false;
-  }
-  h5::Handle group(H5Gopen2(file.Get(), path.c_str(), H5P_DEFAULT));
   std::int64_t frames = 0;
   std::int64_t joints = 0;
-  if (!group.Valid() || !ReadCounts(group.Get(), frames, joints, error))
+  h5::Handle group = OpenTakeGroup(file.Get(), this->CurrentTakeName, frames, joints, error);
+  if (!group.Valid())
   {
-    error = where + error;
     return false;
   }
   const vtkIdType points = frames * joints;
 
-  auto take = vtkSmartPointer<vtkPolyData>::New();
   LoadedArray coordinates;
   if (!ReadArray(group.Get(), h5::schema::Points, points,
                  "the take declares frames x joints =", coordinates, error))
@@ -541,7 +534,6 @@ bool vtkMocapHDF5Reader::ReadTake(std::string& error)
     return false;
   }
 
-  auto analog = vtkSmartPointer<vtkTable>::New();
   if (H5Lexists(group.Get(), h5::schema::Analog, H5P_DEFAULT) > 0)
   {
     h5::Handle analogGroup(H5Gopen2(group.Get(), h5::schema::Analog, H5P_DEFAULT));
@@ -560,35 +552,29 @@ bool vtkMocapHDF5Reader::ReadTake(std::string& error)
     }
   }
   H5Eclear2(H5E_DEFAULT);
-  this->CachedTake = take;
-  this->CachedAnalog = analog;
   return true;
 }
 
-int vtkMocapHDF5Reader::RequestData(vtkInformation*, vtkInformationVector**,
-                                    vtkInformationVector* outputVector)
+bool vtkMocapHDF5Reader::ReadData(
+  const std::string& fileName, vtkPolyData* take, const std::vector<vtkDataObject*>& outputs)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* analog = vtkTable::GetData(outputVector, 1);
-  if (!output || !analog)
+  vtkTable* analog = outputs.size() > 1 ? vtkTable::SafeDownCast(outputs[1]) : nullptr;
+  if (!analog)
   {
-    this->Fail(outputVector, vtkErrorCode::UnknownError, "the outputs are missing");
-    return 0;
+    return this->Fail(vtkErrorCode::UnknownError, "output port 1 is not a vtkTable");
   }
-  output->Initialize();
-  analog->Initialize();
-  if (this->InformationKey.empty() || this->DataKey != this->InformationKey || !this->CachedTake)
+  std::string error;
+  if (!this->ReadTake(fileName, take, analog, error))
   {
-    std::string error;
-    if (!this->ReadTake(error))
-    {
-      this->Fail(outputVector, ErrorCodeFor(this->FileName), error);
-      return 0;
-    }
-    this->DataKey = this->InformationKey;
+    take->Initialize();
+    analog->Initialize();
+    return this->Fail(ErrorCodeFor(fileName), error);
   }
-  output->ShallowCopy(this->CachedTake);
-  analog->ShallowCopy(this->CachedAnalog);
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
+}
+
+std::string vtkMocapHDF5Reader::GetSettingsKey()
+{
+  return this->Superclass::GetSettingsKey() +
+    "|TakeName=" + std::string(this->TakeName ? this->TakeName : "");
 }

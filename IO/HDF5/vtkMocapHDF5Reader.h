@@ -9,22 +9,25 @@
  * field-data array rebuilt in its written order with its name, VTK type, components and bits.
  * Output port 1: a vtkTable of the take's analog channels (empty when the take has none).
  *
- * RequestInformation opens the file, checks its version, lists its takes (GetTakeNames) and
- * checks the chosen take's frame and joint counts; RequestData reads the arrays. Both are cached
- * by file name, take name and the file's identity and modification time, so an unchanged file
- * is not read twice.
+ * RequestInformation opens the file, checks its version, lists its takes (GetTakeNames),
+ * checks the chosen take's frame and joint counts and publishes them with its frame rate and
+ * start time (the take group's attributes; vtkMocapTake's keys) without reading a dataset;
+ * RequestData reads the arrays. Both are cached (vtkMocapTakeReader) by file name, size and
+ * modification time and the reader's settings, so an unchanged file is not read twice.
  *
  * Bad input (a missing file, a directory, an empty, truncated or non-HDF5 file, an HDF5 file
  * that is not a take file, a newer major version, datasets whose sizes disagree with the take's
  * attributes or with the bytes the file stores, a missing take) gives one vtkErrorMacro naming
  * the file and the problem, sets ErrorCode, and leaves both outputs empty. Every dataset's
  * declared size is checked before anything is allocated for it.
+ *
+ * Settings: FileName (vtkMocapTakeReader), TakeName (""), OutputUnits ("" keeps the take's).
  */
 #ifndef vtkMocapHDF5Reader_h
 #define vtkMocapHDF5Reader_h
 
 #include "MocapVTKIOHDF5Module.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeReader.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <string> // for std::string
@@ -32,18 +35,12 @@
 class vtkStringArray;
 class vtkTable;
 
-class MOCAPVTKIOHDF5_EXPORT vtkMocapHDF5Reader : public vtkPolyDataAlgorithm
+class MOCAPVTKIOHDF5_EXPORT vtkMocapHDF5Reader : public vtkMocapTakeReader
 {
 public:
   static vtkMocapHDF5Reader* New();
-  vtkTypeMacro(vtkMocapHDF5Reader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapHDF5Reader, vtkMocapTakeReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// The file to read.
-  vtkSetFilePathMacro(FileName);
-  vtkGetFilePathMacro(FileName);
-  ///@}
 
   ///@{
   /// The take to read; "" (the default) reads the first take in the file.
@@ -67,37 +64,27 @@ public:
   /// The analog channels (output port 1).
   vtkTable* GetAnalogOutput();
 
-  /// The message of the last failure, "" after a successful update.
-  const std::string& GetLastError() const { return this->LastError; }
-
 protected:
   vtkMocapHDF5Reader();
   ~vtkMocapHDF5Reader() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+  bool ReadInformation(const std::string& fileName, TakeInformation& information) override;
+  bool ReadData(const std::string& fileName, vtkPolyData* take,
+    const std::vector<vtkDataObject*>& outputs) override;
+  std::string GetSettingsKey() override;
 
-  char* FileName = nullptr;
   char* TakeName = nullptr;
 
 private:
   vtkMocapHDF5Reader(const vtkMocapHDF5Reader&) = delete;
   void operator=(const vtkMocapHDF5Reader&) = delete;
 
-  std::string FileKey() const;
-  bool ReadTake(std::string& error);
-  void Fail(vtkInformationVector* outputVector, unsigned long code, const std::string& message);
+  bool ReadTake(const std::string& fileName, vtkPolyData* take, vtkTable* analog,
+    std::string& error);
 
   vtkSmartPointer<vtkStringArray> TakeNames;
   std::string CurrentTakeName;
-  std::string InformationKey;
-  std::string DataKey;
-  vtkSmartPointer<vtkPolyData> CachedTake;
-  vtkSmartPointer<vtkTable> CachedAnalog;
-  std::string LastError;
 };
 
 #endif

@@ -253,57 +253,93 @@ void EulerToQuaternion(
   QuaternionToWXYZ(q, wxyz);
 }
 
-bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::string& error,
-  std::vector<std::string>& warnings, const std::function<void(double)>& progress)
+namespace
 {
-  table = Table();
-  auto fail = [&](const std::string& message) {
-    table = Table();
-    error = message;
-    return false;
-  };
-  if (!data || size == 0)
+// The state of one sensor-table parse, read section by section: the header lines, the
+// Orientation line, the column row, the rows, the checks at the end. Each section returns
+// false after Fail(), which leaves the table empty.
+class SensorTableParser
+{
+public:
+  SensorTableParser(const char* data, std::size_t size, Table& table, std::string& error,
+    std::vector<std::string>& warnings)
+    : Lines(data, size)
+    , Size(size)
+    , Out(table)
+    , Error(error)
+    , Warnings(warnings)
   {
-    return fail("the file is empty");
+    this->Out = Table();
+    this->Store.T = &table;
   }
-  LineReader lines(data, size);
-  std::string_view line;
-  char delimiter = 0;
-  std::vector<std::string> fields;
-  bool rateStated = false, unitsStated = false, sawMagic = false;
-  std::string orientationLine;
-  std::size_t orientationLineNumber = 0, headerLines = 0;
-  SampleStore store;
-  store.T = &table;
 
+  bool Fail(const std::string& message)
+  {
+    this->Out = Table();
+    this->Error = message;
+    return false;
+  }
+
+  bool HeaderLines();
+  bool OrientationLine();
+  bool ColumnRow();
+  bool Rows(const std::function<void(double)>& progress);
+  bool Finish();
+
+private:
+  LineReader Lines;
+  std::size_t Size;
+  Table& Out;
+  std::string& Error;
+  std::vector<std::string>& Warnings;
+
+  char Delimiter = 0;
+  std::vector<std::string> Fields;
+  bool RateStated = false, UnitsStated = false, SawMagic = false;
+  std::string OrientationSpec;
+  std::size_t OrientationLineNumber = 0, HeaderLineCount = 0;
+  SampleStore Store;
+
+  std::size_t ColumnLine = 0, Columns = 0, FrameColumn = 0, TimeColumn = 0;
+  std::vector<std::pair<int, int>> ColumnRole; // column -> (sensor, component); -1 frame/time
+  std::vector<std::size_t> RowLines;
+  std::size_t LongRows = 0, FirstLong = 0;
+  ShortRows Short;
+};
+
+bool SensorTableParser::HeaderLines()
+{
   // header lines, up to the column row
+  std::string_view line;
+  std::vector<std::string>& fields = this->Fields;
   while (true)
   {
-    if (!lines.Next(line))
+    if (!this->Lines.Next(line))
     {
-      return fail(At(lines.Line()) + ": the file ends before the column row (frame,time,...)");
+      return this->Fail(At(this->Lines.Line()) +
+                        ": the file ends before the column row (frame,time,...)");
     }
     const std::string_view trimmed = Trim(line);
     if (trimmed.empty() || trimmed[0] == '#')
     {
       continue;
     }
-    if (!delimiter)
+    if (!this->Delimiter)
     {
-      delimiter = trimmed.find('\t') != std::string_view::npos ? '\t' : ',';
+      this->Delimiter = trimmed.find('\t') != std::string_view::npos ? '\t' : ',';
     }
-    if (!SplitFields(line, delimiter, fields))
+    if (!SplitFields(line, this->Delimiter, this->Fields))
     {
-      return fail(At(lines.Line()) + ": a quoted field has no closing quote");
+      return this->Fail(At(this->Lines.Line()) + ": a quoted field has no closing quote");
     }
     const std::string key = LowerCase(fields[0]);
     if (key == "frame" || key == "time")
     {
       break;
     }
-    if (++headerLines > MaxHeaderLines)
+    if (++this->HeaderLineCount > MaxHeaderLines)
     {
-      return fail(At(lines.Line()) + ": no column row (frame,time,...) in the first " +
+      return this->Fail(At(this->Lines.Line()) + ": no column row (frame,time,...) in the first " +
         std::to_string(MaxHeaderLines) + " header lines");
     }
     const bool keyLike = !fields[0].empty() &&
@@ -314,57 +350,60 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
       !(fields[0][0] >= '0' && fields[0][0] <= '9');
     if (!keyLike)
     {
-      return fail(At(lines.Line()) + ": not a sensor table (expected a header line such as " +
-        "MocapSensorTable,1 or FrameRate,120, found " + Quote(line) + ")");
+      return this->Fail(At(this->Lines.Line()) +
+                        ": not a sensor table (expected a header line such as " +
+                        "MocapSensorTable,1 or FrameRate,120, found " + Quote(line) + ")");
     }
-    if (!sawMagic && headerLines == 1 && key != "mocapsensortable")
+    if (!this->SawMagic && this->HeaderLineCount == 1 && key != "mocapsensortable")
     {
-      warnings.push_back(At(lines.Line()) + ": the table does not start with MocapSensorTable,1");
+      this->Warnings.push_back(At(this->Lines.Line()) +
+                               ": the table does not start with MocapSensorTable,1");
     }
     const std::string value = fields.size() > 1 ? fields[1] : std::string();
     if (key == "mocapsensortable")
     {
-      sawMagic = true;
+      this->SawMagic = true;
       double version = 0.0;
       if (ParseNumber(value.data(), value.size(), version) != NumberKind::Value ||
         version < 1.0)
       {
-        return fail(At(lines.Line()) + ": MocapSensorTable version " + Quote(value) +
+        return this->Fail(At(this->Lines.Line()) + ": MocapSensorTable version " + Quote(value) +
           " is not a version number");
       }
       if (version > 1.0)
       {
-        warnings.push_back(At(lines.Line()) + ": sensor table version " + value +
+        this->Warnings.push_back(At(this->Lines.Line()) + ": sensor table version " + value +
           " is newer than 1; reading it as version 1");
       }
     }
     else if (key == "framerate")
     {
-      if (ParseNumber(value.data(), value.size(), table.FrameRate) != NumberKind::Value ||
-        !(table.FrameRate > 0.0))
+      if (ParseNumber(value.data(), value.size(), this->Out.FrameRate) != NumberKind::Value ||
+        !(this->Out.FrameRate > 0.0))
       {
-        return fail(At(lines.Line()) + ": FrameRate " + Quote(value) +
+        return this->Fail(At(this->Lines.Line()) + ": FrameRate " + Quote(value) +
           " is not a positive finite number");
       }
-      rateStated = true;
+      this->RateStated = true;
     }
     else if (key == "units")
     {
-      table.Units = value;
-      unitsStated = true;
+      this->Out.Units = value;
+      this->UnitsStated = true;
     }
     else if (key == "upaxis")
     {
       const std::string axis = LowerCase(value);
       if (axis != "x" && axis != "y" && axis != "z")
       {
-        return fail(At(lines.Line()) + ": UpAxis " + Quote(value) + " is not X, Y or Z");
+        return this->Fail(At(this->Lines.Line()) + ": UpAxis " + Quote(value) +
+                          " is not X, Y or Z");
       }
-      table.UpAxis = std::string(1, static_cast<char>(axis[0] - 32));
+      this->Out.UpAxis = std::string(1, static_cast<char>(axis[0] - 32));
     }
     else if (key == "orientation")
     {
-      orientationLineNumber = lines.Line();
+      this->OrientationLineNumber = this->Lines.Line();
       std::string spec;
       for (std::size_t i = 1; i < fields.size(); ++i)
       {
@@ -373,7 +412,7 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
           spec += (spec.empty() ? "" : " ") + LowerCase(fields[i]);
         }
       }
-      orientationLine = spec;
+      this->OrientationSpec = spec;
     }
     else
     {
@@ -382,28 +421,33 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
       {
         joined += (i > 1 ? ", " : "") + fields[i];
       }
-      table.Metadata.emplace_back(fields[0], joined);
+      this->Out.Metadata.emplace_back(fields[0], joined);
     }
   }
 
+  return true;
+}
+
+bool SensorTableParser::OrientationLine()
+{
   // the Orientation line: "quaternion" or "euler <XYZ order> <intrinsic|extrinsic> <deg|rad>"
-  if (!orientationLine.empty())
+  if (!this->OrientationSpec.empty())
   {
     std::vector<std::string> words;
     std::size_t start = 0;
-    while (start < orientationLine.size())
+    while (start < this->OrientationSpec.size())
     {
-      std::size_t space = orientationLine.find(' ', start);
+      std::size_t space = this->OrientationSpec.find(' ', start);
       if (space == std::string::npos)
       {
-        space = orientationLine.size();
+        space = this->OrientationSpec.size();
       }
-      words.push_back(orientationLine.substr(start, space - start));
+      words.push_back(this->OrientationSpec.substr(start, space - start));
       start = space + 1;
     }
     if (words[0] == "quaternion" && words.size() == 1)
     {
-      table.OrientationConvention = "quaternion";
+      this->Out.OrientationConvention = "quaternion";
     }
     else if (words[0] == "euler" && words.size() == 4 && words[1].size() == 3 &&
       (words[2] == "intrinsic" || words[2] == "extrinsic") &&
@@ -414,49 +458,59 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
         const char c = static_cast<char>(words[1][i] - 32);
         if (c != 'X' && c != 'Y' && c != 'Z')
         {
-          return fail(At(orientationLineNumber) + ": the Euler sequence " + Quote(words[1]) +
-            " is not made of X, Y and Z");
+          return this->Fail(At(this->OrientationLineNumber) + ": the Euler sequence " +
+                            Quote(words[1]) + " is not made of X, Y and Z");
         }
-        store.Sequence[i] = c;
+        this->Store.Sequence[i] = c;
       }
-      if (store.Sequence[0] == store.Sequence[1] || store.Sequence[1] == store.Sequence[2] ||
-        store.Sequence[0] == store.Sequence[2])
+      if (this->Store.Sequence[0] == this->Store.Sequence[1] ||
+          this->Store.Sequence[1] == this->Store.Sequence[2] ||
+          this->Store.Sequence[0] == this->Store.Sequence[2])
       {
-        return fail(At(orientationLineNumber) + ": the Euler sequence " + Quote(words[1]) +
-          " must name each of X, Y and Z once (columns rx, ry, rz)");
+        return this->Fail(At(this->OrientationLineNumber) + ": the Euler sequence " +
+                          Quote(words[1]) +
+                          " must name each of X, Y and Z once (columns rx, ry, rz)");
       }
-      store.Euler = true;
-      store.Intrinsic = words[2] == "intrinsic";
-      store.AngleScale = words[3] == "deg" ? Pi / 180.0 : 1.0;
-      table.OrientationConvention = orientationLine;
+      this->Store.Euler = true;
+      this->Store.Intrinsic = words[2] == "intrinsic";
+      this->Store.AngleScale = words[3] == "deg" ? Pi / 180.0 : 1.0;
+      this->Out.OrientationConvention = this->OrientationSpec;
     }
     else
     {
-      return fail(At(orientationLineNumber) + ": Orientation " + Quote(orientationLine) +
+      return this->Fail(
+        At(this->OrientationLineNumber) + ": Orientation " + Quote(this->OrientationSpec) +
         " is not 'quaternion' nor 'euler,<sequence>,<intrinsic|extrinsic>,<deg|rad>'");
     }
   }
 
+  return true;
+}
+
+bool SensorTableParser::ColumnRow()
+{
   // the column row
-  const std::size_t columnLine = lines.Line();
-  const std::size_t columns = fields.size();
-  std::size_t frameColumn = columns, timeColumn = columns;
+  this->ColumnLine = this->Lines.Line();
+  const std::size_t columns = this->Fields.size();
+  this->Columns = columns;
+  this->FrameColumn = columns;
+  this->TimeColumn = columns;
   // column -> (sensor, component); -1 for frame/time
-  std::vector<std::pair<int, int>> columnRole(columns, { -1, -1 });
+  this->ColumnRole.assign(columns, { -1, -1 });
   std::map<std::string, int> sensorIndex;
   std::vector<int> sensorMask;
   for (std::size_t c = 0; c < columns; ++c)
   {
-    const std::string& name = fields[c];
+    const std::string& name = this->Fields[c];
     const std::string lower = LowerCase(name);
-    if (lower == "frame" && frameColumn == columns && c == 0)
+    if (lower == "frame" && this->FrameColumn == columns && c == 0)
     {
-      frameColumn = c;
+      this->FrameColumn = c;
       continue;
     }
-    if (lower == "time" && timeColumn == columns)
+    if (lower == "time" && this->TimeColumn == columns)
     {
-      timeColumn = c;
+      this->TimeColumn = c;
       continue;
     }
     const std::size_t dot = name.rfind('.');
@@ -465,32 +519,32 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
       : ComponentOf(std::string_view(name).substr(dot + 1));
     if (component < 0)
     {
-      return fail(At(columnLine) + ", column " + std::to_string(c + 1) + ": " + Quote(name) +
-        " is not <sensor>.x|y|z|qw|qx|qy|qz|rx|ry|rz");
+      return this->Fail(At(this->ColumnLine) + ", column " + std::to_string(c + 1) + ": " +
+                        Quote(name) + " is not <sensor>.x|y|z|qw|qx|qy|qz|rx|ry|rz");
     }
     const std::string sensor = name.substr(0, dot);
     auto found = sensorIndex.find(sensor);
     if (found == sensorIndex.end())
     {
-      found = sensorIndex.emplace(sensor, static_cast<int>(table.SensorNames.size())).first;
-      table.SensorNames.push_back(sensor);
+      found = sensorIndex.emplace(sensor, static_cast<int>(this->Out.SensorNames.size())).first;
+      this->Out.SensorNames.push_back(sensor);
       sensorMask.push_back(0);
     }
     if (sensorMask[found->second] & (1 << component))
     {
-      return fail(At(columnLine) + ", column " + std::to_string(c + 1) + ": " + Quote(name) +
-        " appears twice");
+      return this->Fail(At(this->ColumnLine) + ", column " + std::to_string(c + 1) + ": " +
+                        Quote(name) + " appears twice");
     }
     sensorMask[found->second] |= 1 << component;
-    columnRole[c] = { found->second, component };
+    this->ColumnRole[c] = { found->second, component };
   }
-  if (timeColumn == columns)
+  if (this->TimeColumn == columns)
   {
-    return fail(At(columnLine) + ": the column row has no time column");
+    return this->Fail(At(this->ColumnLine) + ": the column row has no time column");
   }
-  if (table.SensorNames.empty())
+  if (this->Out.SensorNames.empty())
   {
-    return fail(At(columnLine) + ": the column row names no sensor columns");
+    return this->Fail(At(this->ColumnLine) + ": the column row names no sensor columns");
   }
   const int positionBits = 0x7, quaternionBits = 0x78, eulerBits = 0x380;
   const int mask = sensorMask[0];
@@ -498,8 +552,8 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
   {
     if (sensorMask[s] != mask)
     {
-      return fail(At(columnLine) + ": sensor " + Quote(table.SensorNames[s]) +
-        " has other columns than sensor " + Quote(table.SensorNames[0]) +
+      return this->Fail(At(this->ColumnLine) + ": sensor " + Quote(this->Out.SensorNames[s]) +
+        " has other columns than sensor " + Quote(this->Out.SensorNames[0]) +
         " (every sensor needs the same set)");
     }
   }
@@ -507,48 +561,55 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
   if ((pos && pos != positionBits) || (quat && quat != quaternionBits) ||
     (euler && euler != eulerBits) || (quat && euler))
   {
-    return fail(At(columnLine) + ": each sensor needs all of x, y, z, and either all of " +
-      "qw, qx, qy, qz or all of rx, ry, rz");
+    return this->Fail(At(this->ColumnLine) +
+                      ": each sensor needs all of x, y, z, and either all of " +
+                      "qw, qx, qy, qz or all of rx, ry, rz");
   }
-  table.HasPosition = pos != 0;
-  table.HasOrientation = quat || euler;
-  if (euler && !store.Euler)
+  this->Out.HasPosition = pos != 0;
+  this->Out.HasOrientation = quat || euler;
+  if (euler && !this->Store.Euler)
   {
-    return fail(At(columnLine) + ": Euler columns (rx, ry, rz) need an Orientation line " +
-      "stating their sequence and units, e.g. Orientation,euler,ZXY,intrinsic,deg");
+    return this->Fail(At(this->ColumnLine) +
+                      ": Euler columns (rx, ry, rz) need an Orientation line " +
+                      "stating their sequence and units, e.g. Orientation,euler,ZXY,intrinsic,deg");
   }
-  if (quat && store.Euler)
+  if (quat && this->Store.Euler)
   {
-    return fail(At(columnLine) + ": quaternion columns, but the Orientation line (" +
-      At(orientationLineNumber) + ") says Euler angles");
+    return this->Fail(At(this->ColumnLine) + ": quaternion columns, but the Orientation line (" +
+      At(this->OrientationLineNumber) + ") says Euler angles");
   }
   if (quat)
   {
-    table.OrientationConvention = "quaternion";
+    this->Out.OrientationConvention = "quaternion";
   }
-  if (!unitsStated && table.HasPosition)
+  if (!this->UnitsStated && this->Out.HasPosition)
   {
-    warnings.push_back("no Units line; the positions' length unit is unknown");
+    this->Warnings.push_back("no Units line; the positions' length unit is unknown");
   }
 
+  return true;
+}
+
+bool SensorTableParser::Rows(const std::function<void(double)>& progress)
+{
   // the rows
-  const std::size_t S = table.Sensors();
+  const std::size_t S = this->Out.Sensors();
+  const std::size_t columns = this->Columns;
   std::vector<double> values(S * ComponentCount);
-  std::vector<std::size_t> rowLines;
-  std::size_t longRows = 0, firstLong = 0;
-  ShortRows shortRows;
-  text::RowProgress rowProgress(lines, progress);
-  while (lines.Next(line))
+  std::vector<std::string>& fields = this->Fields;
+  std::string_view line;
+  text::RowProgress rowProgress(this->Lines, progress);
+  while (this->Lines.Next(line))
   {
     const std::string_view trimmed = Trim(line);
     if (trimmed.empty() || trimmed[0] == '#')
     {
       continue;
     }
-    const std::size_t lineNumber = lines.Line();
-    if (!SplitFields(line, delimiter, fields))
+    const std::size_t lineNumber = this->Lines.Line();
+    if (!SplitFields(line, this->Delimiter, fields))
     {
-      return fail(At(lineNumber) + ": a quoted field has no closing quote");
+      return this->Fail(At(lineNumber) + ": a quoted field has no closing quote");
     }
     while (fields.size() > columns && fields.back().empty())
     {
@@ -556,38 +617,38 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
     }
     if (fields.size() > columns)
     {
-      if (longRows++ == 0)
+      if (this->LongRows++ == 0)
       {
-        firstLong = lineNumber;
+        this->FirstLong = lineNumber;
       }
       fields.resize(columns);
     }
-    if (!shortRows.Pad(fields, columns, lineNumber, size))
+    if (!this->Short.Pad(fields, columns, lineNumber, this->Size))
     {
-      return fail(At(lineNumber) + ": too many rows shorter than the column row");
+      return this->Fail(At(lineNumber) + ": too many rows shorter than the column row");
     }
     std::fill(values.begin(), values.end(), NaN);
     double time = 0.0, frame = 0.0;
     const NumberKind timeKind =
-      ParseNumber(fields[timeColumn].data(), fields[timeColumn].size(), time);
+      ParseNumber(fields[this->TimeColumn].data(), fields[this->TimeColumn].size(), time);
     if (timeKind != NumberKind::Value)
     {
-      return fail(At(lineNumber) + ": the time " + Quote(fields[timeColumn]) +
+      return this->Fail(At(lineNumber) + ": the time " + Quote(fields[this->TimeColumn]) +
         " is not a finite number");
     }
-    if (frameColumn < columns)
+    if (this->FrameColumn < columns)
     {
-      if (ParseNumber(fields[frameColumn].data(), fields[frameColumn].size(), frame) !=
+      if (ParseNumber(fields[this->FrameColumn].data(), fields[this->FrameColumn].size(), frame) !=
         NumberKind::Value)
       {
-        return fail(At(lineNumber) + ": the frame " + Quote(fields[frameColumn]) +
+        return this->Fail(At(lineNumber) + ": the frame " + Quote(fields[this->FrameColumn]) +
           " is not a number");
       }
-      table.FrameNumbers.push_back(frame);
+      this->Out.FrameNumbers.push_back(frame);
     }
     for (std::size_t c = 0; c < columns; ++c)
     {
-      if (columnRole[c].first < 0)
+      if (this->ColumnRole[c].first < 0)
       {
         continue;
       }
@@ -595,54 +656,81 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
       const NumberKind kind = ParseNumber(fields[c].data(), fields[c].size(), v);
       if (kind == NumberKind::Bad || kind == NumberKind::Infinite)
       {
-        return fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " +
+        return this->Fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " +
           Quote(fields[c]) + (kind == NumberKind::Bad ? " is not a number" : " is infinite"));
       }
       if (kind == NumberKind::Value)
       {
-        values[columnRole[c].first * ComponentCount + columnRole[c].second] = v;
+        values[this->ColumnRole[c].first * ComponentCount + this->ColumnRole[c].second] = v;
       }
     }
-    table.Times.push_back(time);
-    rowLines.push_back(lineNumber);
+    this->Out.Times.push_back(time);
+    this->RowLines.push_back(lineNumber);
     for (std::size_t s = 0; s < S; ++s)
     {
       std::string why;
-      if (!store.Store(values.data() + s * ComponentCount, why))
+      if (!this->Store.Store(values.data() + s * ComponentCount, why))
       {
-        return fail(At(lineNumber) + ", sensor " + Quote(table.SensorNames[s]) + ": " + why);
+        return this->Fail(At(lineNumber) + ", sensor " + Quote(this->Out.SensorNames[s]) + ": " +
+                          why);
       }
     }
     rowProgress.Row();
   }
-  if (table.Frames() == 0)
+  return true;
+}
+
+bool SensorTableParser::Finish()
+{
+  if (this->Out.Frames() == 0)
   {
-    return fail(At(lines.Line()) + ": the table has a column row but no data rows");
+    return this->Fail(At(this->Lines.Line()) + ": the table has a column row but no data rows");
   }
-  if (shortRows.Count)
+  if (this->Short.Count)
   {
-    warnings.push_back(std::to_string(shortRows.Count) + " rows have fewer fields than the " +
-      "column row (first: line " + std::to_string(shortRows.First) +
-      "); their missing fields are missing");
+    this->Warnings.push_back(std::to_string(this->Short.Count) +
+                             " rows have fewer fields than the " + "column row (first: line " +
+                             std::to_string(this->Short.First) +
+                             "); their missing fields are missing");
   }
-  if (longRows)
+  if (this->LongRows)
   {
-    warnings.push_back(std::to_string(longRows) + " rows have more fields than the column " +
-      "row (first: line " + std::to_string(firstLong) + "); the extra fields are ignored");
+    this->Warnings.push_back(std::to_string(this->LongRows) +
+                             " rows have more fields than the column " + "row (first: line " +
+                             std::to_string(this->FirstLong) + "); the extra fields are ignored");
   }
-  if (store.PartialSamples)
+  if (this->Store.PartialSamples)
   {
-    warnings.push_back(std::to_string(store.PartialSamples) + " samples have some but not all " +
-      "of their values; each is read as missing");
+    this->Warnings.push_back(std::to_string(this->Store.PartialSamples) +
+                             " samples have some but not all " +
+                             "of their values; each is read as missing");
   }
-  if (store.UnnormalizedSamples)
+  if (this->Store.UnnormalizedSamples)
   {
-    warnings.push_back(std::to_string(store.UnnormalizedSamples) + " quaternions are not of " +
-      "unit length (by more than 0.001); they were normalized");
+    this->Warnings.push_back(std::to_string(this->Store.UnnormalizedSamples) +
+                             " quaternions are not of " +
+                             "unit length (by more than 0.001); they were normalized");
   }
-  if (!FinishTimes(table, rateStated, rowLines, error, warnings))
+  if (!FinishTimes(this->Out, this->RateStated, this->RowLines, this->Error, this->Warnings))
   {
-    table = Table();
+    this->Out = Table();
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::string& error,
+  std::vector<std::string>& warnings, const std::function<void(double)>& progress)
+{
+  SensorTableParser parser(data, size, table, error, warnings);
+  if (!data || size == 0)
+  {
+    return parser.Fail("the file is empty");
+  }
+  if (!parser.HeaderLines() || !parser.OrientationLine() || !parser.ColumnRow() ||
+    !parser.Rows(progress) || !parser.Finish())
+  {
     return false;
   }
   if (progress)
@@ -651,6 +739,181 @@ bool ParseSensorTable(const char* data, std::size_t size, Table& table, std::str
   }
   return true;
 }
+
+namespace
+{
+// What the header of an OpenSim storage file says, up to its endheader line.
+struct StoHeader
+{
+  std::string DataType; // lower case
+  bool RateStated = false;
+  double DeclaredRows = -1.0;
+  std::string DeclaredRowsText;
+};
+
+// The header lines up to endheader; `table` gets FrameRate, Units and Metadata.
+bool ReadStoHeader(LineReader& lines, Table& table, StoHeader& h, std::string& error)
+{
+  std::string_view line;
+  while (lines.Next(line))
+  {
+    const std::string_view t = Trim(line);
+    if (EqualsNoCase(t, "endheader"))
+    {
+      return true;
+    }
+    if (lines.Line() > MaxHeaderLines)
+    {
+      break;
+    }
+    if (t.empty())
+    {
+      continue;
+    }
+    std::size_t split = t.find('=');
+    if (split == std::string_view::npos)
+    {
+      split = t.find_first_of(" \t");
+    }
+    const std::string key(Trim(t.substr(0, split)));
+    const std::string value(
+      split == std::string_view::npos ? std::string_view() : Trim(t.substr(split + 1)));
+    const std::string lower = LowerCase(key);
+    for (char c : key)
+    {
+      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
+      {
+        error = At(lines.Line()) + ": not an OpenSim storage file (binary data in the header)";
+        return false;
+      }
+    }
+    if (lower == "datarate")
+    {
+      if (ParseNumber(value.data(), value.size(), table.FrameRate) != NumberKind::Value ||
+        !(table.FrameRate > 0.0))
+      {
+        error = At(lines.Line()) + ": DataRate " + Quote(value) +
+          " is not a positive finite number";
+        return false;
+      }
+      h.RateStated = true;
+    }
+    else if (lower == "datatype")
+    {
+      h.DataType = LowerCase(value);
+    }
+    else if (lower == "units")
+    {
+      table.Units = value;
+    }
+    else if (lower == "nrows" || lower == "datarows")
+    {
+      double v = 0.0;
+      if (ParseNumber(value.data(), value.size(), v) == NumberKind::Value)
+      {
+        h.DeclaredRows = v;
+        h.DeclaredRowsText = value;
+      }
+    }
+    table.Metadata.emplace_back(key, value);
+  }
+  error = At(lines.Line()) + ": not an OpenSim storage file (no endheader line in the first " +
+    std::to_string(MaxHeaderLines) + " lines)";
+  return false;
+}
+
+// One cell "w,x,y,z" (or "x,y,z") of `width` numbers into `v`; `present` counts the numbers
+// that are not NaN. An empty cell or one NaN is a whole missing sample. On failure `problem`
+// says what is wrong with the cell.
+bool ParseStoCell(const std::string& cell, int width, double* v, int& present,
+  std::string& problem)
+{
+  present = 0;
+  std::fill(v, v + 4, NaN);
+  double single = 0.0;
+  const NumberKind whole = ParseNumber(cell.data(), cell.size(), single);
+  if (cell.find(',') == std::string::npos &&
+    (whole == NumberKind::Blank || whole == NumberKind::NaN))
+  {
+    return true;
+  }
+  int n = 0;
+  std::size_t start = 0;
+  while (true)
+  {
+    const std::size_t comma = cell.find(',', start);
+    const std::string_view part = std::string_view(cell).substr(
+      start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (n >= width)
+    {
+      problem = Quote(cell) + " has more than " + std::to_string(width) + " numbers";
+      return false;
+    }
+    const NumberKind kind = ParseNumber(part.data(), part.size(), v[n]);
+    if (kind == NumberKind::Bad || kind == NumberKind::Infinite || kind == NumberKind::Blank)
+    {
+      problem = Quote(part) + " in " + Quote(cell) +
+        (kind == NumberKind::Infinite ? " is infinite" : " is not a number");
+      return false;
+    }
+    if (kind == NumberKind::NaN)
+    {
+      v[n] = NaN;
+    }
+    else
+    {
+      ++present;
+    }
+    ++n;
+    if (comma == std::string::npos)
+    {
+      break;
+    }
+    start = comma + 1;
+  }
+  if (n != width)
+  {
+    problem = Quote(cell) + " holds " + std::to_string(n) + " numbers, not " +
+      std::to_string(width);
+    return false;
+  }
+  return true;
+}
+
+// Append one sample of `width` values (a quaternion, normalized, or a 3-vector) to `table`.
+bool StoreStoSample(Table& table, int width, const double* v, bool measured,
+  std::size_t& unnormalized, std::string& problem)
+{
+  if (width == 4)
+  {
+    double q[4] = { NaN, NaN, NaN, NaN };
+    if (measured)
+    {
+      const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+      if (!(norm > 1e-9) || !std::isfinite(norm))
+      {
+        problem = "the quaternion has no length and gives no orientation";
+        return false;
+      }
+      unnormalized += std::abs(norm - 1.0) > 1e-3 ? 1 : 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        q[i] = v[i] / norm;
+      }
+    }
+    table.Orientations.insert(table.Orientations.end(), q, q + 4);
+  }
+  else
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      table.Positions.push_back(measured ? v[i] : NaN);
+    }
+  }
+  table.Valid.push_back(measured ? 1 : 0);
+  return true;
+}
+} // namespace
 
 bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::string& error,
   std::vector<std::string>& warnings, const std::function<void(double)>& progress)
@@ -667,78 +930,13 @@ bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::stri
   }
   LineReader lines(data, size);
   std::string_view line;
-  std::string dataType;
-  bool rateStated = false, sawEnd = false;
-  double declaredRows = -1.0;
-  std::string declaredRowsText;
-  while (lines.Next(line))
+  StoHeader header;
+  if (!ReadStoHeader(lines, table, header, error))
   {
-    const std::string_view t = Trim(line);
-    if (EqualsNoCase(t, "endheader"))
-    {
-      sawEnd = true;
-      break;
-    }
-    if (lines.Line() > MaxHeaderLines)
-    {
-      break;
-    }
-    if (t.empty())
-    {
-      continue;
-    }
-    std::size_t split = t.find('=');
-    const bool assignment = split != std::string_view::npos;
-    if (!assignment)
-    {
-      split = t.find_first_of(" \t");
-    }
-    const std::string key(Trim(t.substr(0, split)));
-    const std::string value(
-      split == std::string_view::npos ? std::string_view() : Trim(t.substr(split + 1)));
-    const std::string lower = LowerCase(key);
-    for (char c : key)
-    {
-      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
-      {
-        return fail(At(lines.Line()) + ": not an OpenSim storage file (binary data in the " +
-          "header)");
-      }
-    }
-    if (lower == "datarate")
-    {
-      if (ParseNumber(value.data(), value.size(), table.FrameRate) != NumberKind::Value ||
-        !(table.FrameRate > 0.0))
-      {
-        return fail(At(lines.Line()) + ": DataRate " + Quote(value) +
-          " is not a positive finite number");
-      }
-      rateStated = true;
-    }
-    else if (lower == "datatype")
-    {
-      dataType = LowerCase(value);
-    }
-    else if (lower == "units")
-    {
-      table.Units = value;
-    }
-    else if (lower == "nrows" || lower == "datarows")
-    {
-      double v = 0.0;
-      if (ParseNumber(value.data(), value.size(), v) == NumberKind::Value)
-      {
-        declaredRows = v;
-        declaredRowsText = value;
-      }
-    }
-    table.Metadata.emplace_back(key, value);
+    table = Table();
+    return false;
   }
-  if (!sawEnd)
-  {
-    return fail(At(lines.Line()) + ": not an OpenSim storage file (no endheader line in " +
-      "the first " + std::to_string(MaxHeaderLines) + " lines)");
-  }
+  const std::string& dataType = header.DataType;
   // the column row
   std::vector<std::string> names;
   std::size_t columnLine = 0;
@@ -858,85 +1056,14 @@ bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::stri
     rowLines.push_back(lineNumber);
     for (std::size_t c = 1; c < columns; ++c)
     {
-      const std::string& cell = fields[c];
-      double v[4] = { NaN, NaN, NaN, NaN };
-      int n = 0, present = 0;
-      std::size_t start = 0;
-      double single = 0.0;
-      const NumberKind whole = ParseNumber(cell.data(), cell.size(), single);
-      if (cell.find(',') == std::string::npos && (whole == NumberKind::Blank ||
-                                                   whole == NumberKind::NaN))
+      double v[4];
+      int present = 0;
+      std::string problem;
+      if (!ParseStoCell(fields[c], width, v, present, problem) ||
+        !StoreStoSample(table, width, v, present == width, unnormalized, problem))
       {
-        n = width; // one NaN or an empty cell: the whole sample is missing
+        return fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " + problem);
       }
-      else
-      {
-        while (true)
-        {
-          const std::size_t comma = cell.find(',', start);
-          const std::string_view part = std::string_view(cell).substr(
-            start, comma == std::string::npos ? std::string::npos : comma - start);
-          if (n >= width)
-          {
-            return fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " +
-              Quote(cell) + " has more than " + std::to_string(width) + " numbers");
-          }
-          const NumberKind kind = ParseNumber(part.data(), part.size(), v[n]);
-          if (kind == NumberKind::Bad || kind == NumberKind::Infinite || kind == NumberKind::Blank)
-          {
-            return fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " +
-              Quote(part) + " in " + Quote(cell) +
-              (kind == NumberKind::Infinite ? " is infinite" : " is not a number"));
-          }
-          if (kind == NumberKind::NaN)
-          {
-            v[n] = NaN;
-          }
-          else
-          {
-            ++present;
-          }
-          ++n;
-          if (comma == std::string::npos)
-          {
-            break;
-          }
-          start = comma + 1;
-        }
-      }
-      if (n != width)
-      {
-        return fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " + Quote(cell) +
-          " holds " + std::to_string(n) + " numbers, not " + std::to_string(width));
-      }
-      const bool measured = present == width;
-      if (width == 4)
-      {
-        double q[4] = { NaN, NaN, NaN, NaN };
-        if (measured)
-        {
-          const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-          if (!(norm > 1e-9) || !std::isfinite(norm))
-          {
-            return fail(At(lineNumber) + ", column " + std::to_string(c + 1) +
-              ": the quaternion has no length and gives no orientation");
-          }
-          unnormalized += std::abs(norm - 1.0) > 1e-3 ? 1 : 0;
-          for (int i = 0; i < 4; ++i)
-          {
-            q[i] = v[i] / norm;
-          }
-        }
-        table.Orientations.insert(table.Orientations.end(), q, q + 4);
-      }
-      else
-      {
-        for (int i = 0; i < 3; ++i)
-        {
-          table.Positions.push_back(measured ? v[i] : NaN);
-        }
-      }
-      table.Valid.push_back(measured ? 1 : 0);
     }
     rowProgress.Row();
   }
@@ -955,12 +1082,13 @@ bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::stri
     warnings.push_back(std::to_string(unnormalized) + " quaternions are not of unit length (by " +
       "more than 0.001); they were normalized");
   }
-  if (declaredRows >= 0.0 && declaredRows != static_cast<double>(table.Frames()))
+  if (header.DeclaredRows >= 0.0 &&
+    header.DeclaredRows != static_cast<double>(table.Frames()))
   {
-    warnings.push_back("the header declares " + declaredRowsText + " rows but the file " +
+    warnings.push_back("the header declares " + header.DeclaredRowsText + " rows but the file " +
       "has " + std::to_string(table.Frames()) + "; reading the rows");
   }
-  if (!FinishTimes(table, rateStated, rowLines, error, warnings))
+  if (!FinishTimes(table, header.RateStated, rowLines, error, warnings))
   {
     table = Table();
     return false;

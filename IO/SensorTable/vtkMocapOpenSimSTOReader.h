@@ -19,7 +19,8 @@
  * from a `Units=` header line ("" otherwise), `FrameTimes` as read, `STO:<key>` for each
  * header line, `SourceFormat` "OpenSimSTO".
  *
- * Settings: FileName (default none).
+ * Settings (vtkMocapTakeReader): FileName (default none); OutputUnits (default "";
+ * converting needs a `Units=` header line, as for every reader).
  */
 #ifndef vtkMocapOpenSimSTOReader_h
 #define vtkMocapOpenSimSTOReader_h
@@ -42,6 +43,7 @@ protected:
     std::string& error, std::vector<std::string>& warnings,
     const std::function<void(double)>& progress) override;
   const char* GetFormatName() override { return "OpenSimSTO"; }
+  const char* GetMetadataPrefix() override { return "STO:"; }
 
 private:
   vtkMocapOpenSimSTOReader(const vtkMocapOpenSimSTOReader&) = delete;

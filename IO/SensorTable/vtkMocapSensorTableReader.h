@@ -24,17 +24,19 @@
  * A file that cannot be read gives vtkErrorMacro naming the file and the line, an error code
  * and an empty output; oddities it reads past are vtkWarningMacro.
  *
- * Settings: FileName (default none); OutputUnits (default "": the file's own unit). Parsed
- * in RequestInformation, again only when the file's name, size or modification time change.
+ * Settings (vtkMocapTakeReader): FileName (default none); OutputUnits (default "": the
+ * file's own unit; converting needs a `Units` line). The format states no frame count in its
+ * header, so RequestInformation parses the whole table once (RequestData reuses it), again only
+ * when the file's name, size or modification time or a setting change.
  */
 #ifndef vtkMocapSensorTableReader_h
 #define vtkMocapSensorTableReader_h
 
 #include "MocapVTKIOSensorTableModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeReader.h"
 
+#include <cstddef>    // for std::size_t
 #include <functional> // for std::function
-#include <memory>     // for std::unique_ptr
 #include <string>     // for std::string
 #include <vector>     // for std::vector
 
@@ -46,54 +48,32 @@ struct Table;
 }
 }
 
-class MOCAPVTKIOSENSORTABLE_EXPORT vtkMocapSensorTableReader : public vtkPolyDataAlgorithm
+class MOCAPVTKIOSENSORTABLE_EXPORT vtkMocapSensorTableReader : public vtkMocapTakeReader
 {
 public:
   static vtkMocapSensorTableReader* New();
-  vtkTypeMacro(vtkMocapSensorTableReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapSensorTableReader, vtkMocapTakeReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /**
-   * The file to read. Default: none.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  ///@{
-  /**
-   * The length unit to convert positions to: "mm", "cm", "m", "in" or "ft"; "" (default)
-   * keeps the file's numbers. Converting needs the file to state a unit it knows.
-   */
-  vtkSetStringMacro(OutputUnits);
-  vtkGetStringMacro(OutputUnits);
-  ///@}
-
 protected:
-  vtkMocapSensorTableReader();
-  ~vtkMocapSensorTableReader() override;
+  vtkMocapSensorTableReader() = default;
+  ~vtkMocapSensorTableReader() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool ReadData(const std::string& fileName, vtkPolyData* take,
+    const std::vector<vtkDataObject*>& outputs) override;
 
   /// The parser kernel for this reader's format; subclasses for other formats override it.
   virtual bool ParseBuffer(const char* data, std::size_t size, mocap::sensors::Table& table,
     std::string& error, std::vector<std::string>& warnings,
     const std::function<void(double)>& progress);
-  /// The format's name for messages and `SourceFormat`.
+  /// The format's name for `SourceFormat`.
   virtual const char* GetFormatName() { return "SensorTable"; }
-
-  char* FileName = nullptr;
-  char* OutputUnits = nullptr;
+  /// The prefix of the field-data arrays that keep the header lines ("SensorTable:").
+  virtual const char* GetMetadataPrefix() { return "SensorTable:"; }
 
 private:
   vtkMocapSensorTableReader(const vtkMocapSensorTableReader&) = delete;
   void operator=(const vtkMocapSensorTableReader&) = delete;
-
-  bool Parse();
-  struct Cache;
-  std::unique_ptr<Cache> Parsed;
 };
 
 #endif

@@ -36,23 +36,70 @@ std::vector<std::string_view> SplitHeader(std::string_view line)
   return fields;
 }
 
+// What SplitRow found in a row.
+struct RowShape
+{
+  std::size_t Size = 0;     // fields, trailing empty ones beyond `expected` not counted
+  std::size_t NonEmpty = 0; // fields with text
+};
+
 // Fields of a data row: split at tabs (an empty field is a blank value), and each tab field
-// further at runs of spaces, so that space-separated and mixed rows read too.
-void SplitRow(std::string_view line, std::vector<std::string_view>& fields)
+// further at runs of spaces, so that space-separated and mixed rows read too. Keeps at most
+// `expected` fields in `fields` and the first `expected` + 1 non-empty ones in `compact`, so
+// that a hostile row (a 100 MB line of tabs) costs no memory beyond the row's own columns.
+RowShape SplitRow(std::string_view line, std::size_t expected,
+  std::vector<std::string_view>& fields, std::vector<std::string_view>& compact)
 {
   fields.clear();
+  compact.clear();
+  RowShape shape;
+  std::size_t count = 0;
+  auto add = [&](std::string_view field)
+  {
+    if (count < expected)
+    {
+      fields.push_back(field);
+    }
+    ++count;
+    if (!field.empty())
+    {
+      if (shape.NonEmpty <= expected)
+      {
+        compact.push_back(field);
+      }
+      ++shape.NonEmpty;
+      shape.Size = count;
+    }
+  };
   const bool tabbed = line.find('\t') != std::string_view::npos;
   std::size_t start = 0;
   while (start <= line.size())
   {
-    std::size_t tab = tabbed ? line.find('\t', start) : std::string_view::npos;
+    const std::size_t tab = tabbed ? line.find('\t', start) : std::string_view::npos;
     const std::string_view field =
       line.substr(start, tab == std::string_view::npos ? std::string_view::npos : tab - start);
-    const std::size_t before = fields.size();
-    text::AppendWords(field, fields);
-    if (fields.size() == before && tabbed)
+    bool words = false;
+    std::size_t i = 0;
+    while (i < field.size())
     {
-      fields.push_back(std::string_view());
+      while (i < field.size() && IsSpace(field[i]))
+      {
+        ++i;
+      }
+      const std::size_t begin = i;
+      while (i < field.size() && !IsSpace(field[i]))
+      {
+        ++i;
+      }
+      if (i > begin)
+      {
+        add(field.substr(begin, i - begin));
+        words = true;
+      }
+    }
+    if (!words && tabbed)
+    {
+      add(std::string_view());
     }
     if (tab == std::string_view::npos)
     {
@@ -60,6 +107,9 @@ void SplitRow(std::string_view line, std::vector<std::string_view>& fields)
     }
     start = tab + 1;
   }
+  // trailing empty fields (rows that end with a tab) carry nothing beyond `expected`
+  shape.Size = std::max(shape.Size, std::min(count, expected));
+  return shape;
 }
 
 bool IsCoordinateLabel(std::string_view f)
@@ -102,435 +152,506 @@ NumberKind ParseNumber(const char* chars, std::size_t size, double& value)
   return text::ParseNumber(chars, size, value, text::NaNSpellings::CAndMSVC);
 }
 
-bool Parse(const char* data, std::size_t size, Table& table, std::string& error,
-  std::vector<std::string>& warnings, const std::function<void(double)>& progress)
+namespace
 {
-  table = Table();
-  auto fail = [&](const std::string& message) {
-    table = Table();
-    error = message;
+// The state of one parse, read section by section: line 1, the header keys and values
+// (lines 2 and 3), the marker names (lines 4 and 5), then the rows. Each section returns false
+// after Fail(), which leaves the table empty.
+class Parser
+{
+public:
+  Parser(const char* data, std::size_t size, Table& table, std::string& error,
+    std::vector<std::string>& warnings)
+    : Lines(data, size)
+    , Size(size)
+    , Out(table)
+    , Error(error)
+    , Warnings(warnings)
+  {
+    this->Out = Table();
+  }
+
+  bool Fail(const std::string& message)
+  {
+    this->Out = Table();
+    this->Error = message;
     return false;
-  };
-  if (!data || size == 0)
-  {
-    return fail("the file is empty");
   }
-  LineReader lines(data, size);
+
+  bool FirstLine();
+  bool KeysAndValues();
+  bool MarkerNames();
+  bool Rows(const std::function<void(double)>& progress, std::size_t maxRows);
+  bool Finish();
+
+  double DeclaredFrames = -1.0;
+  double Rate = 0.0;
+  bool RateFromHeader = false;
+
+private:
+  NumberKind HeaderNumber(const char* key, double& v, bool& present) const;
+  bool Row(std::string_view line, std::size_t lineNumber);
+
+  LineReader Lines;
+  std::size_t Size;
+  Table& Out;
+  std::string& Error;
+  std::vector<std::string>& Warnings;
+
+  double DeclaredMarkers = -1.0;
+  std::size_t NameLine = 0;
+  std::string_view Pending; // line 5 when it is a data row
+  bool HavePending = false;
+  std::size_t PendingLine = 0;
+
+  std::vector<std::string_view> Fields, Compact;
+  std::size_t ShortRows = 0, LongRows = 0, Padded = 0, FirstShortLine = 0, FirstLongLine = 0;
+  std::vector<std::size_t> RowLines;
+};
+
+bool Parser::FirstLine()
+{
   std::string_view line;
-
-  // line 1: PathFileType
-  lines.Next(line);
-  table.CRLF = lines.EndedCRLF();
+  this->Lines.Next(line);
+  this->Out.CRLF = this->Lines.EndedCRLF();
+  auto fields = SplitHeader(line);
+  // "PathFileType  4<TAB>(X/Y/Z)": the first field may be separated by spaces (OpenSim's
+  // Rajagopal example); OpenSim reads line 1 by any white space.
+  if (!fields.empty() && fields[0].size() > 12 && IsSpace(fields[0][12]))
   {
-    const auto fields = SplitHeader(line);
-    if (fields.empty() || !EqualsNoCase(fields[0], "PathFileType"))
+    std::vector<std::string_view> words;
+    text::AppendWords(fields[0], words);
+    fields.erase(fields.begin());
+    fields.insert(fields.begin(), words.begin(), words.end());
+  }
+  if (fields.empty() || !EqualsNoCase(fields[0], "PathFileType"))
+  {
+    return this->Fail("line 1: not a TRC file (it does not start with PathFileType but with " +
+      Quote(line) + ")");
+  }
+  for (std::size_t i = 1; i < fields.size(); ++i)
+  {
+    this->Out.PathFileType.emplace_back(fields[i]);
+  }
+  while (!this->Out.PathFileType.empty() && this->Out.PathFileType.back().empty())
+  {
+    this->Out.PathFileType.pop_back();
+  }
+  return true;
+}
+
+NumberKind Parser::HeaderNumber(const char* key, double& v, bool& present) const
+{
+  present = false;
+  for (const auto& f : this->Out.Header)
+  {
+    if (EqualsNoCase(f.Key, key))
     {
-      return fail("line 1: not a TRC file (it does not start with PathFileType but with " +
-        Quote(line) + ")");
-    }
-    for (std::size_t i = 1; i < fields.size(); ++i)
-    {
-      table.PathFileType.emplace_back(fields[i]);
-    }
-    while (!table.PathFileType.empty() && table.PathFileType.back().empty())
-    {
-      table.PathFileType.pop_back();
+      present = true;
+      return ParseNumber(f.Value.data(), f.Value.size(), v);
     }
   }
+  return NumberKind::Blank;
+}
 
-  // lines 2 and 3: keys and values
+bool Parser::KeysAndValues()
+{
+  Table& table = this->Out;
   std::string_view keyLine, valueLine;
-  if (!lines.Next(keyLine) || !lines.Next(valueLine))
+  if (!this->Lines.Next(keyLine) || !this->Lines.Next(valueLine))
   {
-    return fail(LineText(lines.Line() + 1) + ": the file ends inside the header");
+    return this->Fail(LineText(this->Lines.Line() + 1) + ": the file ends inside the header");
   }
+  auto keys = SplitHeader(keyLine);
+  auto values = SplitHeader(valueLine);
+  auto dropEmpty = [](std::vector<std::string_view>& v)
+  { v.erase(std::remove_if(v.begin(), v.end(), [](std::string_view s) { return s.empty(); }),
+      v.end()); };
+  if (keys.size() != values.size())
   {
-    auto keys = SplitHeader(keyLine);
-    auto values = SplitHeader(valueLine);
-    auto dropEmpty = [](std::vector<std::string_view>& v) {
-      v.erase(std::remove_if(v.begin(), v.end(), [](std::string_view s) { return s.empty(); }),
-        v.end());
-    };
-    if (keys.size() != values.size())
+    dropEmpty(keys);
+    dropEmpty(values);
+  }
+  else
+  {
+    while (!keys.empty() && keys.back().empty() && values.back().empty())
     {
-      dropEmpty(keys);
-      dropEmpty(values);
-    }
-    else
-    {
-      while (!keys.empty() && keys.back().empty() && values.back().empty())
-      {
-        keys.pop_back();
-        values.pop_back();
-      }
-    }
-    if (keys.size() != values.size())
-    {
-      warnings.push_back("line 2: the header has " + std::to_string(keys.size()) +
-        " keys but line 3 has " + std::to_string(values.size()) + " values");
-    }
-    if (keys.empty() || !StartsWithNoCase(keys[0], "DataRate"))
-    {
-      if (std::find_if(keys.begin(), keys.end(), [](std::string_view k) {
-            return EqualsNoCase(k, "DataRate");
-          }) == keys.end())
-      {
-        return fail("line 2: not a TRC header (no DataRate key; found " + Quote(keyLine) + ")");
-      }
-    }
-    const std::size_t n = std::min(keys.size(), values.size());
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      table.Header.push_back({ std::string(keys[i]), std::string(values[i]) });
-    }
-    for (std::size_t i = n; i < keys.size(); ++i)
-    {
-      table.Header.push_back({ std::string(keys[i]), std::string() });
+      keys.pop_back();
+      values.pop_back();
     }
   }
-  auto headerNumber = [&](const char* key, double& v, bool& present) -> NumberKind {
-    present = false;
-    for (const auto& f : table.Header)
-    {
-      if (EqualsNoCase(f.Key, key))
-      {
-        present = true;
-        return ParseNumber(f.Value.data(), f.Value.size(), v);
-      }
-    }
-    return NumberKind::Blank;
-  };
+  if (keys.size() != values.size())
+  {
+    this->Warnings.push_back("line 2: the header has " + std::to_string(keys.size()) +
+      " keys but line 3 has " + std::to_string(values.size()) + " values");
+  }
+  if ((keys.empty() || !StartsWithNoCase(keys[0], "DataRate")) &&
+    std::find_if(keys.begin(), keys.end(),
+      [](std::string_view k) { return EqualsNoCase(k, "DataRate"); }) == keys.end())
+  {
+    return this->Fail("line 2: not a TRC header (no DataRate key; found " + Quote(keyLine) + ")");
+  }
+  const std::size_t n = std::min(keys.size(), values.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    table.Header.push_back({ std::string(keys[i]), i < n ? std::string(values[i]) : "" });
+  }
+
   bool present = false;
-  double rate = 0.0;
-  bool rateFromHeader = false;
+  const NumberKind rateKind = this->HeaderNumber("DataRate", this->Rate, present);
+  if (present && rateKind != NumberKind::Blank)
   {
-    const NumberKind kind = headerNumber("DataRate", rate, present);
-    if (present && kind != NumberKind::Blank)
+    if (rateKind != NumberKind::Value || !(this->Rate > 0.0))
     {
-      if (kind != NumberKind::Value || !(rate > 0.0))
-      {
-        return fail("line 3: DataRate " + Quote(table.HeaderValue("DataRate")) +
-          " is not a positive finite number");
-      }
-      rateFromHeader = true;
+      return this->Fail("line 3: DataRate " + Quote(table.HeaderValue("DataRate")) +
+        " is not a positive finite number");
     }
+    this->RateFromHeader = true;
   }
+  double camera = 0.0;
+  const NumberKind cameraKind = this->HeaderNumber("CameraRate", camera, present);
+  if (cameraKind == NumberKind::Value && camera > 0.0)
   {
-    double camera = 0.0;
-    const NumberKind kind = headerNumber("CameraRate", camera, present);
-    if (kind == NumberKind::Value && camera > 0.0)
-    {
-      table.CameraRate = camera;
-    }
-    else if (present && kind != NumberKind::Blank)
-    {
-      warnings.push_back("line 3: CameraRate " + Quote(table.HeaderValue("CameraRate")) +
-        " is not a positive number; ignored");
-    }
+    table.CameraRate = camera;
   }
-  if (!rateFromHeader && table.CameraRate > 0.0)
+  else if (present && cameraKind != NumberKind::Blank)
   {
-    warnings.push_back("line 3: no DataRate value; using CameraRate");
-    rate = table.CameraRate;
-    rateFromHeader = true;
+    this->Warnings.push_back("line 3: CameraRate " + Quote(table.HeaderValue("CameraRate")) +
+      " is not a positive number; ignored");
+  }
+  if (!this->RateFromHeader && table.CameraRate > 0.0)
+  {
+    this->Warnings.push_back("line 3: no DataRate value; using CameraRate");
+    this->Rate = table.CameraRate;
+    this->RateFromHeader = true;
   }
   table.Units = table.HeaderValue("Units");
   if (table.Units.empty())
   {
-    warnings.push_back("line 3: no Units value; the take's Units are left empty");
+    this->Warnings.push_back("line 3: no Units value; the take's Units are left empty");
   }
-  double declaredFrames = -1.0, declaredMarkers = -1.0;
+  double v = 0.0;
+  if (this->HeaderNumber("NumFrames", v, present) == NumberKind::Value && v >= 0.0)
   {
-    double v = 0.0;
-    if (headerNumber("NumFrames", v, present) == NumberKind::Value && v >= 0.0)
-    {
-      declaredFrames = v;
-    }
-    else if (present)
-    {
-      warnings.push_back("line 3: NumFrames " + Quote(table.HeaderValue("NumFrames")) +
-        " is not a count; ignored");
-    }
-    if (headerNumber("NumMarkers", v, present) == NumberKind::Value && v >= 0.0)
-    {
-      declaredMarkers = v;
-    }
-    else if (present)
-    {
-      warnings.push_back("line 3: NumMarkers " + Quote(table.HeaderValue("NumMarkers")) +
-        " is not a count; ignored");
-    }
+    this->DeclaredFrames = v;
   }
+  else if (present)
+  {
+    this->Warnings.push_back("line 3: NumFrames " + Quote(table.HeaderValue("NumFrames")) +
+      " is not a count; ignored");
+  }
+  if (this->HeaderNumber("NumMarkers", v, present) == NumberKind::Value && v >= 0.0)
+  {
+    this->DeclaredMarkers = v;
+  }
+  else if (present)
+  {
+    this->Warnings.push_back("line 3: NumMarkers " + Quote(table.HeaderValue("NumMarkers")) +
+      " is not a count; ignored");
+  }
+  return true;
+}
 
+bool Parser::MarkerNames()
+{
+  Table& table = this->Out;
   // line 4: Frame#, Time, marker names
   std::string_view nameLine;
-  if (!lines.Next(nameLine))
+  if (!this->Lines.Next(nameLine))
   {
-    return fail("line 4: the file ends before the marker names");
+    return this->Fail("line 4: the file ends before the marker names");
   }
-  const std::size_t nameLineNumber = lines.Line();
+  this->NameLine = this->Lines.Line();
+  const auto names = SplitHeader(nameLine);
+  if (names.size() < 2 || !StartsWithNoCase(names[0], "Frame") || !EqualsNoCase(names[1], "Time"))
   {
-    const auto fields = SplitHeader(nameLine);
-    if (fields.size() < 2 || !StartsWithNoCase(fields[0], "Frame") ||
-      !EqualsNoCase(fields[1], "Time"))
+    return this->Fail("line 4: expected the Frame# and Time columns, found " + Quote(nameLine));
+  }
+  for (std::size_t i = 2; i < names.size(); ++i)
+  {
+    if (!names[i].empty())
     {
-      return fail("line 4: expected the Frame# and Time columns, found " + Quote(nameLine));
-    }
-    for (std::size_t i = 2; i < fields.size(); ++i)
-    {
-      if (!fields[i].empty())
-      {
-        table.MarkerNames.emplace_back(fields[i]);
-      }
+      table.MarkerNames.emplace_back(names[i]);
     }
   }
 
-  // line 5: X1 Y1 Z1 ... (optional); then data rows
-  std::vector<std::string_view> fields;
-  std::string_view pending;
-  bool havePending = false;
-  std::size_t pendingLine = 0;
+  // line 5: X1 Y1 Z1 ... (optional)
+  std::string_view line;
   std::size_t coordinateLabels = 0;
-  if (lines.Next(line))
+  if (this->Lines.Next(line))
   {
-    const auto labels = SplitHeader(line);
-    for (auto f : labels)
+    for (auto f : SplitHeader(line))
     {
       coordinateLabels += IsCoordinateLabel(f) ? 1 : 0;
     }
     if (coordinateLabels == 0)
     {
-      havePending = true;
-      pending = line;
-      pendingLine = lines.Line();
+      this->HavePending = true;
+      this->Pending = line;
+      this->PendingLine = this->Lines.Line();
       if (!Trim(line).empty())
       {
-        warnings.push_back("line 5: no X1 Y1 Z1 coordinate row; reading rows from line 5");
+        this->Warnings.push_back("line 5: no X1 Y1 Z1 coordinate row; reading rows from line 5");
       }
     }
   }
   if (table.MarkerNames.empty() && coordinateLabels >= 3)
   {
-    warnings.push_back("line 4: no marker names; naming the markers M1, M2, ...");
+    this->Warnings.push_back("line 4: no marker names; naming the markers M1, M2, ...");
     for (std::size_t m = 0; m < coordinateLabels / 3; ++m)
     {
       table.MarkerNames.push_back("M" + std::to_string(m + 1));
     }
   }
-  const std::size_t M = table.MarkerNames.size();
-  if (M == 0)
+  const std::size_t M = table.Markers();
+  // NumMarkers 0 with only the Frame# and Time columns is a file of frames and no markers
+  // (BTK reads it so); without that count, no names is an error.
+  if (M == 0 && this->DeclaredMarkers != 0.0)
   {
-    return fail("line 4: no marker names");
+    return this->Fail("line 4: no marker names");
   }
   if (coordinateLabels != 0 && coordinateLabels != 3 * M)
   {
-    warnings.push_back("line 5: " + std::to_string(coordinateLabels) +
+    this->Warnings.push_back("line 5: " + std::to_string(coordinateLabels) +
       " coordinate labels for " + std::to_string(M) + " marker names");
   }
-  if (declaredMarkers >= 0.0 && declaredMarkers != static_cast<double>(M))
+  if (this->DeclaredMarkers >= 0.0 && this->DeclaredMarkers != static_cast<double>(M))
   {
-    warnings.push_back("line 3: NumMarkers is " + table.HeaderValue("NumMarkers") + " but line " +
-      std::to_string(nameLineNumber) + " names " + std::to_string(M) +
+    this->Warnings.push_back("line 3: NumMarkers is " + table.HeaderValue("NumMarkers") +
+      " but line " + std::to_string(this->NameLine) + " names " + std::to_string(M) +
       " markers; reading the named markers");
   }
+  std::vector<std::string> sorted(table.MarkerNames);
+  std::sort(sorted.begin(), sorted.end());
+  const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end())
   {
-    std::vector<std::string> sorted(table.MarkerNames);
-    std::sort(sorted.begin(), sorted.end());
-    const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
-    if (dup != sorted.end())
-    {
-      warnings.push_back("line 4: marker name " + Quote(*dup) + " occurs more than once");
-    }
+    this->Warnings.push_back("line 4: marker name " + Quote(*dup) + " occurs more than once");
   }
+  return true;
+}
 
-  const std::size_t expected = 2 + 3 * M;
-  std::size_t shortRows = 0, longRows = 0, padded = 0, firstShortLine = 0, firstLongLine = 0;
-  std::size_t lastDataLine = 0;
-  std::vector<std::size_t> rowLines;
-  std::vector<std::string_view> compact;
-  text::RowProgress rowProgress(lines, progress);
-  while (true)
+bool Parser::Rows(const std::function<void(double)>& progress, std::size_t maxRows)
+{
+  text::RowProgress rowProgress(this->Lines, progress);
+  while (this->Out.Frames() < maxRows)
   {
+    std::string_view line;
     std::size_t lineNumber = 0;
-    if (havePending)
+    if (this->HavePending)
     {
-      line = pending;
-      lineNumber = pendingLine;
-      havePending = false;
+      line = this->Pending;
+      lineNumber = this->PendingLine;
+      this->HavePending = false;
     }
-    else if (lines.Next(line))
+    else if (this->Lines.Next(line))
     {
-      lineNumber = lines.Line();
+      lineNumber = this->Lines.Line();
     }
     else
     {
       break;
     }
-    SplitRow(line, fields);
-    // trailing empty fields (rows that end with a tab) carry nothing
-    while (fields.size() > expected && fields.back().empty())
+    if (!this->Row(line, lineNumber))
     {
-      fields.pop_back();
+      return false;
     }
-    bool anyText = false;
-    for (auto f : fields)
-    {
-      anyText = anyText || !f.empty();
-    }
-    if (!anyText)
-    {
-      continue;
-    }
-    if (fields.size() > expected)
-    {
-      compact.clear();
-      for (auto f : fields)
-      {
-        if (!f.empty())
-        {
-          compact.push_back(f);
-        }
-      }
-      if (compact.size() == expected)
-      {
-        fields.swap(compact); // doubled tabs between every field
-      }
-      else
-      {
-        if (longRows++ == 0)
-        {
-          firstLongLine = lineNumber;
-        }
-        fields.resize(expected);
-      }
-    }
-    if (fields.size() < expected)
-    {
-      if (shortRows++ == 0)
-      {
-        firstShortLine = lineNumber;
-      }
-      padded += expected - fields.size();
-      // a row may omit trailing missing markers, but the padding must stay bounded by what
-      // the file really holds, or a crafted file could make us allocate without limit
-      if (padded > size + 3 * M)
-      {
-        return fail(LineText(lineNumber) + ": too many rows shorter than the " +
-          std::to_string(M) + " markers of the header");
-      }
-      fields.resize(expected);
-    }
-    double frameNumber = 0.0, time = 0.0;
-    NumberKind kind = ParseNumber(fields[0].data(), fields[0].size(), frameNumber);
-    if (kind != NumberKind::Value)
-    {
-      return fail(LineText(lineNumber) + ": Frame# " + Quote(fields[0]) + " is not a number");
-    }
-    kind = ParseNumber(fields[1].data(), fields[1].size(), time);
-    if (kind != NumberKind::Value)
-    {
-      return fail(LineText(lineNumber) + ": Time " + Quote(fields[1]) +
-        (kind == NumberKind::Blank ? " is empty" : " is not a finite number"));
-    }
-    const std::size_t frame = table.Times.size();
-    table.FrameNumbers.push_back(frameNumber);
-    table.Times.push_back(time);
-    rowLines.push_back(lineNumber);
-    for (std::size_t m = 0; m < M; ++m)
-    {
-      double xyz[3];
-      int missing = 0, blank = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const std::string_view f = fields[2 + 3 * m + c];
-        kind = ParseNumber(f.data(), f.size(), xyz[c]);
-        if (kind == NumberKind::Bad || kind == NumberKind::Infinite)
-        {
-          return fail(LineText(lineNumber) + ", column " + std::to_string(3 + 3 * m + c) +
-            " (marker " + Quote(table.MarkerNames[m]) + "): " + Quote(f) +
-            (kind == NumberKind::Bad ? " is not a number" : " is infinite"));
-        }
-        if (kind != NumberKind::Value)
-        {
-          ++missing;
-          blank += kind == NumberKind::Blank ? 1 : 0;
-        }
-      }
-      if (missing)
-      {
-        xyz[0] = xyz[1] = xyz[2] = NaN;
-        if (blank == 3)
-        {
-          table.BlankSamples.push_back(static_cast<std::int64_t>(frame * M + m));
-        }
-      }
-      table.Coordinates.insert(table.Coordinates.end(), xyz, xyz + 3);
-      table.Valid.push_back(missing ? 0 : 1);
-    }
-    lastDataLine = lineNumber;
     rowProgress.Row();
   }
-  const std::size_t F = table.Times.size();
+  return true;
+}
+
+bool Parser::Row(std::string_view line, std::size_t lineNumber)
+{
+  Table& table = this->Out;
+  const std::size_t M = table.Markers();
+  const std::size_t expected = 2 + 3 * M;
+  const RowShape shape = SplitRow(line, expected, this->Fields, this->Compact);
+  if (shape.NonEmpty == 0)
+  {
+    return true; // a blank line
+  }
+  if (shape.Size > expected)
+  {
+    if (shape.NonEmpty == expected)
+    {
+      this->Fields.swap(this->Compact); // doubled tabs between every field
+    }
+    else if (this->LongRows++ == 0)
+    {
+      this->FirstLongLine = lineNumber;
+    }
+  }
+  else if (shape.Size < expected)
+  {
+    if (this->ShortRows++ == 0)
+    {
+      this->FirstShortLine = lineNumber;
+    }
+    this->Padded += expected - shape.Size;
+    // a row may omit trailing missing markers, but the padding must stay bounded by what
+    // the file really holds, or a crafted file could make us allocate without limit
+    if (this->Padded > this->Size + 3 * M)
+    {
+      return this->Fail(LineText(lineNumber) + ": too many rows shorter than the " +
+        std::to_string(M) + " markers of the header");
+    }
+  }
+  this->Fields.resize(expected);
+  const auto& fields = this->Fields;
+  double frameNumber = 0.0, time = 0.0;
+  NumberKind kind = ParseNumber(fields[0].data(), fields[0].size(), frameNumber);
+  if (kind != NumberKind::Value)
+  {
+    return this->Fail(LineText(lineNumber) + ": Frame# " + Quote(fields[0]) + " is not a number");
+  }
+  kind = ParseNumber(fields[1].data(), fields[1].size(), time);
+  if (kind != NumberKind::Value)
+  {
+    return this->Fail(LineText(lineNumber) + ": Time " + Quote(fields[1]) +
+      (kind == NumberKind::Blank ? " is empty" : " is not a finite number"));
+  }
+  const std::size_t frame = table.Times.size();
+  table.FrameNumbers.push_back(frameNumber);
+  table.Times.push_back(time);
+  this->RowLines.push_back(lineNumber);
+  for (std::size_t m = 0; m < M; ++m)
+  {
+    double xyz[3];
+    int missing = 0, blank = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::string_view f = fields[2 + 3 * m + c];
+      kind = ParseNumber(f.data(), f.size(), xyz[c]);
+      if (kind == NumberKind::Bad || kind == NumberKind::Infinite)
+      {
+        return this->Fail(LineText(lineNumber) + ", column " + std::to_string(3 + 3 * m + c) +
+          " (marker " + Quote(table.MarkerNames[m]) + "): " + Quote(f) +
+          (kind == NumberKind::Bad ? " is not a number" : " is infinite"));
+      }
+      if (kind != NumberKind::Value)
+      {
+        ++missing;
+        blank += kind == NumberKind::Blank ? 1 : 0;
+      }
+    }
+    if (missing)
+    {
+      xyz[0] = xyz[1] = xyz[2] = NaN;
+      if (blank == 3)
+      {
+        table.BlankSamples.push_back(static_cast<std::int64_t>(frame * M + m));
+      }
+    }
+    table.Coordinates.insert(table.Coordinates.end(), xyz, xyz + 3);
+    table.Valid.push_back(missing ? 0 : 1);
+  }
+  return true;
+}
+
+bool Parser::Finish()
+{
+  Table& table = this->Out;
+  const std::size_t F = table.Frames();
+  const std::size_t M = table.Markers();
+  const std::size_t expected = 2 + 3 * M;
   if (F == 0)
   {
-    return fail(LineText(lines.Line()) + ": the file has a header but no data rows");
+    return this->Fail(LineText(this->Lines.Line()) + ": the file has a header but no data rows");
   }
-  if (shortRows)
+  if (this->ShortRows)
   {
-    warnings.push_back(std::to_string(shortRows) + " rows have fewer than the " +
-      std::to_string(expected) + " columns of " + std::to_string(M) +
-      " markers (first: line " + std::to_string(firstShortLine) +
-      "); their missing fields read as missing markers");
-  }
-  if (longRows)
-  {
-    warnings.push_back(std::to_string(longRows) + " rows have more than the " +
+    this->Warnings.push_back(std::to_string(this->ShortRows) + " rows have fewer than the " +
       std::to_string(expected) + " columns of " + std::to_string(M) + " markers (first: line " +
-      std::to_string(firstLongLine) + "); the extra columns are ignored");
+      std::to_string(this->FirstShortLine) + "); their missing fields read as missing markers");
   }
-  if (declaredFrames >= 0.0 && declaredFrames != static_cast<double>(F))
+  if (this->LongRows)
   {
-    warnings.push_back("line 3: NumFrames is " + std::string(Trim(table.HeaderValue("NumFrames"))) +
-      " but the file has " + std::to_string(F) + " data rows (lines " +
-      std::to_string(rowLines.front()) + "-" + std::to_string(lastDataLine) +
-      "); reading the rows");
+    this->Warnings.push_back(std::to_string(this->LongRows) + " rows have more than the " +
+      std::to_string(expected) + " columns of " + std::to_string(M) + " markers (first: line " +
+      std::to_string(this->FirstLongLine) + "); the extra columns are ignored");
+  }
+  if (this->DeclaredFrames >= 0.0 && this->DeclaredFrames != static_cast<double>(F))
+  {
+    this->Warnings.push_back("line 3: NumFrames is " +
+      std::string(Trim(table.HeaderValue("NumFrames"))) + " but the file has " +
+      std::to_string(F) + " data rows (lines " + std::to_string(this->RowLines.front()) + "-" +
+      std::to_string(this->RowLines.back()) + "); reading the rows");
   }
   for (std::size_t f = 1; f < F; ++f)
   {
     if (table.Times[f] < table.Times[f - 1])
     {
-      warnings.push_back(LineText(rowLines[f]) + ": Time " + FormatNumber(table.Times[f]) +
-        " is earlier than the row before");
+      this->Warnings.push_back(LineText(this->RowLines[f]) + ": Time " +
+        FormatNumber(table.Times[f]) + " is earlier than the row before");
       break;
     }
   }
-  if (!rateFromHeader)
+  if (!this->RateFromHeader)
   {
     const double span = F > 1 ? table.Times[F - 1] - table.Times[0] : 0.0;
     if (!(span > 0.0))
     {
-      return fail("line 3: no DataRate, and the rows' times do not give one");
+      return this->Fail("line 3: no DataRate, and the rows' times do not give one");
     }
-    rate = static_cast<double>(F - 1) / span;
-    warnings.push_back("line 3: no DataRate; using " + FormatNumber(rate) +
-      " Hz from the rows' times");
+    this->Rate = static_cast<double>(F - 1) / span;
+    this->Warnings.push_back(
+      "line 3: no DataRate; using " + FormatNumber(this->Rate) + " Hz from the rows' times");
   }
-  table.DataRate = rate;
+  table.DataRate = this->Rate;
   for (std::size_t f = 1; f < F; ++f)
   {
-    const double expectedTime = table.Times[0] + static_cast<double>(f) / rate;
-    if (std::abs(table.Times[f] - expectedTime) > 0.5 / rate)
+    const double expectedTime = table.Times[0] + static_cast<double>(f) / this->Rate;
+    if (std::abs(table.Times[f] - expectedTime) > 0.5 / this->Rate)
     {
-      warnings.push_back(LineText(rowLines[f]) + ": Time " + FormatNumber(table.Times[f]) +
-        " is off the DataRate grid (expected " + FormatNumber(expectedTime) +
-        "); the rows' own times are kept per frame");
+      this->Warnings.push_back(LineText(this->RowLines[f]) + ": Time " +
+        FormatNumber(table.Times[f]) + " is off the DataRate grid (expected " +
+        FormatNumber(expectedTime) + "); the rows' own times are kept per frame");
       break;
     }
+  }
+  return true;
+}
+} // namespace
+
+bool Parse(const char* data, std::size_t size, Table& table, std::string& error,
+  std::vector<std::string>& warnings, const std::function<void(double)>& progress)
+{
+  Parser parser(data, size, table, error, warnings);
+  if (!data || size == 0)
+  {
+    return parser.Fail("the file is empty");
+  }
+  if (!parser.FirstLine() || !parser.KeysAndValues() || !parser.MarkerNames() ||
+    !parser.Rows(progress, std::numeric_limits<std::size_t>::max()) || !parser.Finish())
+  {
+    return false;
   }
   if (progress)
   {
     progress(1.0);
   }
+  return true;
+}
+
+bool ParseHeader(const char* data, std::size_t size, Table& table, HeaderSummary& summary,
+  std::string& error, std::vector<std::string>& warnings)
+{
+  summary = HeaderSummary();
+  Parser parser(data, size, table, error, warnings);
+  if (!data || size == 0)
+  {
+    return parser.Fail("the file is empty");
+  }
+  if (!parser.FirstLine() || !parser.KeysAndValues() || !parser.MarkerNames() ||
+    !parser.Rows(nullptr, 1))
+  {
+    return false;
+  }
+  summary.DeclaredFrames = parser.DeclaredFrames;
+  summary.DataRate = parser.RateFromHeader ? parser.Rate : 0.0;
+  summary.FirstTime = table.Times.empty() ? 0.0 : table.Times.front();
+  summary.HasRows = !table.Times.empty();
   return true;
 }
 

@@ -72,6 +72,23 @@ MOCAPVTKIOTRC_EXPORT bool Parse(const char* data, std::size_t size, Table& table
   std::string& error, std::vector<std::string>& warnings,
   const std::function<void(double)>& progress = nullptr);
 
+/// What the header lines and the first data row of a TRC file say (see ParseHeader).
+struct HeaderSummary
+{
+  double DeclaredFrames = -1.0; // NumFrames, or -1 when the header has no count
+  double DataRate = 0.0;        // DataRate (or CameraRate); 0 when the header gives none
+  double FirstTime = 0.0;       // the Time of the first data row
+  bool HasRows = false;         // there is a first data row
+};
+
+/**
+ * Parse lines 1 to 5 and the first data row only: `table` gets the header, the marker names
+ * and that one row; `summary` what the header claims. Fails as Parse does on a bad header.
+ * For publishing a take's shape without reading its rows.
+ */
+MOCAPVTKIOTRC_EXPORT bool ParseHeader(const char* data, std::size_t size, Table& table,
+  HeaderSummary& summary, std::string& error, std::vector<std::string>& warnings);
+
 /**
  * The text of a TRC file for `table` (LF line ends, or CR LF when table.CRLF). Header values
  * as written are reused where they agree with the table; numbers are written in the shortest

@@ -1,6 +1,5 @@
 #include "vtkMocapTRCReader.h"
 
-#include "MocapFileStamp.h"
 #include "MocapMappedFile.h"
 #include "MocapTRCFormat.h"
 #include "MocapTakeArrays.h"
@@ -10,8 +9,6 @@
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -20,6 +17,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
@@ -28,29 +26,9 @@
 
 vtkStandardNewMacro(vtkMocapTRCReader);
 
-struct vtkMocapTRCReader::Cache
-{
-  mocap::FileStamp Stamp; // of the file parsed
-  bool Ok = false;
-  mocap::trc::Table Table;
-};
-
-vtkMocapTRCReader::vtkMocapTRCReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
-
-vtkMocapTRCReader::~vtkMocapTRCReader()
-{
-  this->SetFileName(nullptr);
-  this->SetOutputUnits(nullptr);
-}
-
 void vtkMocapTRCReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "OutputUnits: " << (this->OutputUnits ? this->OutputUnits : "") << "\n";
 }
 
 int vtkMocapTRCReader::CanReadFile(const char* fileName)
@@ -82,115 +60,71 @@ int vtkMocapTRCReader::CanReadFile(const char* fileName)
   return 1;
 }
 
-bool vtkMocapTRCReader::Parse()
+bool vtkMocapTRCReader::ReadInformation(const std::string& fileName, TakeInformation& information)
 {
-  this->SetErrorCode(vtkErrorCode::NoError);
-  if (!this->FileName || !*this->FileName)
+  // The header and the first row are in the first megabyte of any TRC file of fewer than
+  // ~100,000 markers; when they are not, or anything about them is odd, the whole file is read
+  // (which also gives the precise message).
+  std::string head;
+  bool wholeFile = false;
+  if (!this->ReadPrefix(fileName, 1 << 20, head, wholeFile))
   {
-    vtkErrorMacro("No FileName was set.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return false;
   }
-  const std::string name = this->FileName;
-  mocap::FileStamp stamp(name);
-  if (this->Parsed && this->Parsed->Ok && this->Parsed->Stamp.Matches(stamp))
-  {
-    return true;
-  }
-  this->Parsed.reset(new Cache);
-  this->Parsed->Stamp = stamp;
+  mocap::trc::Table header;
+  mocap::trc::HeaderSummary summary;
   std::string error;
-  mocap::MappedFile file;
-  if (!file.Open(name, error))
-  {
-    vtkErrorMacro(<< name << ": " << error);
-    this->SetErrorCode(error == "is empty" ? vtkErrorCode::PrematureEndOfFileError
-                                           : vtkErrorCode::CannotOpenFileError);
-    return false;
-  }
   std::vector<std::string> warnings;
-  this->UpdateProgress(0.0);
-  const bool ok = mocap::trc::Parse(file.Data(), file.Size(), this->Parsed->Table, error, warnings,
-                                    [this](double p) { this->UpdateProgress(0.9 * p); });
-  for (const auto& w : warnings)
+  const bool ok =
+    mocap::trc::ParseHeader(head.data(), head.size(), header, summary, error, warnings);
+  // A row takes at least 4 bytes ("1 0" and its line end): a count the file cannot hold, or
+  // none, is checked by reading the rows (which also reports the disagreement).
+  std::error_code ec;
+  const double plausible = static_cast<double>(std::filesystem::file_size(fileName, ec)) / 4.0;
+  if (wholeFile || !ok || !summary.HasRows || !(summary.DataRate > 0.0) ||
+    summary.DeclaredFrames < 1.0 || summary.DeclaredFrames > plausible)
   {
-    vtkWarningMacro(<< name << ": " << w);
+    return this->Superclass::ReadInformation(fileName, information);
   }
-  if (!ok)
-  {
-    vtkErrorMacro(<< name << ": " << error);
-    this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return false;
-  }
-  this->Parsed->Ok = true;
+  information.Frames = static_cast<vtkIdType>(summary.DeclaredFrames);
+  information.Joints = static_cast<int>(header.Markers());
+  information.FrameRate = summary.DataRate;
+  information.StartTime = summary.FirstTime;
   return true;
 }
 
-int vtkMocapTRCReader::RequestInformation(vtkInformation*, vtkInformationVector**,
-                                          vtkInformationVector* outputVector)
+bool vtkMocapTRCReader::ReadData(
+  const std::string& fileName, vtkPolyData* output, const std::vector<vtkDataObject*>&)
 {
-  if (!this->Parse())
+  std::string error;
+  mocap::MappedFile file;
+  if (!file.Open(fileName, error))
   {
-    vtkDataObject* output =
-      outputVector->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT());
-    if (output)
-    {
-      output->Initialize();
-    }
-    return 0;
+    return this->Fail(vtkErrorCode::CannotOpenFileError, error);
   }
-  return 1;
-}
-
-int vtkMocapTRCReader::RequestData(vtkInformation*, vtkInformationVector**,
-                                   vtkInformationVector* outputVector)
-{
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!output)
+  mocap::trc::Table t;
+  std::vector<std::string> warnings;
+  const bool ok =
+    mocap::trc::Parse(file.Data(), file.Size(), t, error, warnings, this->ProgressRange(0.0, 0.9));
+  for (const auto& w : warnings)
   {
-    return 0;
+    this->Warn(w);
   }
-  output->Initialize();
-  if (!this->Parsed || !this->Parsed->Ok)
+  if (!ok)
   {
-    if (!this->Parse())
-    {
-      return 0;
-    }
+    return this->Fail(vtkErrorCode::FileFormatError, error);
   }
-  const mocap::trc::Table& t = this->Parsed->Table;
+  file.Close();
   const vtkIdType F = static_cast<vtkIdType>(t.Frames());
   const int M = static_cast<int>(t.Markers());
-  double scale = 1.0;
-  std::string units = t.Units;
-  if (this->OutputUnits && *this->OutputUnits && units != this->OutputUnits)
-  {
-    const double from = vtkMocapTake::MillimetresPerUnit(units),
-                 to = vtkMocapTake::MillimetresPerUnit(this->OutputUnits);
-    if (from == 0.0 || to == 0.0)
-    {
-      vtkErrorMacro(<< this->FileName << ": cannot convert from units '" << units << "' to '"
-                    << this->OutputUnits << "'");
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return 0;
-    }
-    scale = from / to;
-    units = this->OutputUnits;
-  }
   if (!vtkMocapTake::Initialize(output, F, M, false, false))
   {
-    vtkErrorMacro(<< this->FileName << ": " << F << " frames of " << M
-                  << " markers is too large a take");
-    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-    output->Initialize();
-    return 0;
+    return this->Fail(OutOfMemoryError,
+      std::to_string(F) + " frames of " + std::to_string(M) + " markers is too large a take");
   }
   auto* points = vtkDoubleArray::SafeDownCast(output->GetPoints()->GetData());
   double* xyz = points->GetPointer(0);
-  for (std::size_t i = 0; i < t.Coordinates.size(); ++i)
-  {
-    xyz[i] = t.Coordinates[i] * scale;
-  }
+  std::copy(t.Coordinates.begin(), t.Coordinates.end(), xyz);
   auto* valid =
     vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray(mocap::arrays::Valid));
   std::memcpy(valid->GetPointer(0), t.Valid.data(), t.Valid.size());
@@ -200,7 +134,7 @@ int vtkMocapTRCReader::RequestData(vtkInformation*, vtkInformationVector**,
   }
   vtkMocapTake::SetFrameRate(output, t.DataRate);
   vtkMocapTake::SetStartTime(output, t.Times.front());
-  vtkMocapTake::SetUnits(output, units);
+  vtkMocapTake::SetUnits(output, t.Units);
   vtkMocapTake::SetUpAxis(output, "Y");
   vtkMocapTake::SetSource(output, "TRC", this->FileName);
 
@@ -249,6 +183,5 @@ int vtkMocapTRCReader::RequestData(vtkInformation*, vtkInformationVector**,
   }
   fd->AddArray(blank);
   vtkMocapTake::SetFieldString(fd, "TRC:LineEnding", t.CRLF ? "CRLF" : "LF");
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
 }

@@ -21,41 +21,24 @@
  * read); a file it cannot read gives vtkErrorMacro naming the file and the line, an error code
  * (GetErrorCode) and an empty output.
  *
- * Settings: FileName (default none); OutputUnits (default "": the file's own unit). The file
- * is parsed in RequestInformation and parsed again only when the name, the file's size or
- * its modification time change.
+ * Settings (vtkMocapTakeReader): FileName (default none); OutputUnits (default "": the
+ * file's own unit). RequestInformation reads lines 1 to 5 and the first row only (NumFrames,
+ * DataRate, the marker names, the first Time); a header whose NumFrames is missing or more than
+ * the file could hold is checked by reading the whole file. The rows are read in RequestData,
+ * again only when the file's name, size or modification time or a setting change.
  */
 #ifndef vtkMocapTRCReader_h
 #define vtkMocapTRCReader_h
 
 #include "MocapVTKIOTRCModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeReader.h"
 
-#include <memory> // for std::unique_ptr
-
-class MOCAPVTKIOTRC_EXPORT vtkMocapTRCReader : public vtkPolyDataAlgorithm
+class MOCAPVTKIOTRC_EXPORT vtkMocapTRCReader : public vtkMocapTakeReader
 {
 public:
   static vtkMocapTRCReader* New();
-  vtkTypeMacro(vtkMocapTRCReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapTRCReader, vtkMocapTakeReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The file to read. Default: none.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  ///@{
-  /**
-   * The length unit to convert positions to: "mm", "cm", "m", "in" or "ft"; "" (default)
-   * keeps the file's numbers. Converting needs the file to state a unit it knows.
-   */
-  vtkSetStringMacro(OutputUnits);
-  vtkGetStringMacro(OutputUnits);
-  ///@}
 
   /**
    * 1 when `fileName` starts like a TRC file (its first line begins with PathFileType).
@@ -63,22 +46,16 @@ public:
   static int CanReadFile(const char* fileName);
 
 protected:
-  vtkMocapTRCReader();
-  ~vtkMocapTRCReader() override;
+  vtkMocapTRCReader() = default;
+  ~vtkMocapTRCReader() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  char* FileName = nullptr;
-  char* OutputUnits = nullptr;
+  bool ReadInformation(const std::string& fileName, TakeInformation& information) override;
+  bool ReadData(const std::string& fileName, vtkPolyData* take,
+    const std::vector<vtkDataObject*>& outputs) override;
 
 private:
   vtkMocapTRCReader(const vtkMocapTRCReader&) = delete;
   void operator=(const vtkMocapTRCReader&) = delete;
-
-  bool Parse();
-  struct Cache;
-  std::unique_ptr<Cache> Parsed;
 };
 
 #endif

@@ -5,7 +5,9 @@
 #include "MocapBVHParser.h"
 #include "MocapMappedFile.h"
 #include "vtkMocapBVHReader.h"
+#include "vtkMocapTake.h"
 
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
@@ -125,6 +127,22 @@ void BM_Reader(benchmark::State& state)
 }
 } // namespace
 
+// What a pipeline asking for information first pays: the take's shape (vtkMocapTake's keys)
+// from the hierarchy and the MOTION header, against BM_Reader's whole read (which is what
+// finding out the frame count cost before the readers published it).
+void BM_UpdateInformation(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    vtkNew<vtkMocapBVHReader> reader;
+    reader->SetFileName(BenchFile().c_str());
+    reader->UpdateInformation();
+    benchmark::DoNotOptimize(
+      reader->GetOutputInformation(0)->Get(vtkMocapTake::NUMBER_OF_FRAMES()));
+  }
+}
+
+BENCHMARK(BM_UpdateInformation)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FromCharsBaseline)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseStructure)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseMotion)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);

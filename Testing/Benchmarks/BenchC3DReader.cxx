@@ -15,6 +15,7 @@
 #include "vtkMocapTake.h"
 
 #include "vtkDataArray.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -194,6 +195,21 @@ void Reader(benchmark::State& state)
 }
 BENCHMARK(Reader)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 } // namespace
+
+// The take's shape (vtkMocapTake's keys) from the header and parameters, against Reader's whole
+// read (which is what finding out the frame count cost before the readers published it).
+void UpdateInformation(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    vtkNew<vtkMocapC3DReader> reader;
+    reader->SetFileName(BenchFile().c_str());
+    reader->UpdateInformation();
+    benchmark::DoNotOptimize(
+      reader->GetOutputInformation(0)->Get(vtkMocapTake::NUMBER_OF_FRAMES()));
+  }
+}
+BENCHMARK(UpdateInformation)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv)
 {

@@ -3,7 +3,7 @@ mocap_add_benchmark(BenchBVHReader
   SOURCES BenchBVHReader.cxx
   LINK MocapVTK::IOBVH MocapVTK::CommonCore)
 if (TARGET BenchBVHReader)
-  target_compile_definitions(BenchBVHReader PRIVATE MOCAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(BenchBVHReader PRIVATE MOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif ()
 mocap_add_benchmark(BenchC3DReader
   SOURCES BenchC3DReader.cxx

@@ -3,10 +3,10 @@
 # and import the installed Python package.
 add_test(NAME "Downstream.FindPackageAndPython"
   COMMAND "${CMAKE_COMMAND}"
-    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
-    -DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/downstream
-    -DSAMPLE=${CMAKE_SOURCE_DIR}/Data/01_01.bvh
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/Testing/Temporary/downstream
+    -DSAMPLE=${PROJECT_SOURCE_DIR}/Data/01_01.bvh
     -DPYTHON=${Python3_EXECUTABLE}
     -DPYTHON_DESTINATION=${MOCAP_PYTHON_DESTINATION}
     -DGENERATOR=${CMAKE_GENERATOR}

@@ -5,5 +5,5 @@ target_include_directories(MocapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
 target_link_libraries(MocapTestSupport PUBLIC GTest::gtest VTK::CommonCore)
 target_compile_definitions(MocapTestSupport PRIVATE
   "MOCAP_DEFAULT_DATA_DIR=\"${MOCAP_DATA_DIR}\""
-  "MOCAP_DEFAULT_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\""
-  "MOCAP_DEFAULT_TEMP_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\"")
+  "MOCAP_DEFAULT_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+  "MOCAP_DEFAULT_TEMP_DIR=\"${PROJECT_BINARY_DIR}/Testing/Temporary\"")

@@ -4,15 +4,20 @@
 #define MocapTestRead_h
 
 #include "MocapTakeView.h"
+#include "MocapTestSupport.h"
 #include "vtkMocapTake.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 
 namespace mocap
@@ -62,6 +67,49 @@ struct ReadTake
     return a ? a->GetNumberOfTuples() : -1;
   }
 };
+
+/// What a reader said when it refused a file.
+struct Rejection
+{
+  unsigned long Code = 0; ///< its GetErrorCode()
+  std::string Messages;   ///< every VTK message, one per line
+};
+
+/**
+ * Run a ReaderT on `path` (set up by `configure` first, when given) and expect it to refuse
+ * the file as every reader must: an error code, every output port empty, and an error message
+ * that names the file and contains `what` (may be ""). Returns the code and the messages, so
+ * that a test can check more. The "reader must reject this file" helper of every format.
+ */
+template <class ReaderT>
+Rejection ExpectRejected(const std::string& path, const std::string& what = "",
+  const std::function<void(ReaderT*)>& configure = nullptr)
+{
+  ExpectVTKMessages expect;
+  vtkNew<ReaderT> reader;
+  reader->SetFileName(path.c_str());
+  if (configure)
+  {
+    configure(reader);
+  }
+  reader->Update();
+  const std::string text = expect.Text();
+  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError) << path;
+  for (int port = 0; port < reader->GetNumberOfOutputPorts(); ++port)
+  {
+    vtkDataObject* output = reader->GetOutputDataObject(port);
+    EXPECT_TRUE(!output ||
+      (output->GetNumberOfElements(vtkDataObject::POINT) +
+          output->GetNumberOfElements(vtkDataObject::ROW) ==
+        0 && output->GetFieldData()->GetNumberOfArrays() == 0))
+      << path << ": output port " << port << " is not empty";
+  }
+  EXPECT_FALSE(reader->GetLastError().empty()) << path;
+  EXPECT_NE(text.find("ERROR"), std::string::npos) << text;
+  EXPECT_NE(text.find(path), std::string::npos) << text;
+  EXPECT_NE(text.find(what), std::string::npos) << "expected '" << what << "' in: " << text;
+  return { reader->GetErrorCode(), text };
+}
 } // namespace testing
 } // namespace mocap
 

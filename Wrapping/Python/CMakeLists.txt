@@ -25,12 +25,12 @@ foreach (mocap_module IN LISTS mocap_modules)
   string(APPEND mocap_python_imports "from .${mocap_library} import *  # noqa: F401,F403\n")
 endforeach ()
 set(mocap_python_init
-  "${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocapvtk/__init__.py")
+  "${PROJECT_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}/mocapvtk/__init__.py")
 configure_file(__init__.py.in "${mocap_python_init}" @ONLY)
 install(FILES "${mocap_python_init}" DESTINATION "${MOCAP_PYTHON_DESTINATION}/mocapvtk")
 
 # build/mocapvtk-env.sh: source it to use the build tree from Python and the shell.
-file(WRITE "${CMAKE_BINARY_DIR}/mocapvtk-env.sh"
+file(WRITE "${PROJECT_BINARY_DIR}/mocapvtk-env.sh"
   "# source this file to use MocapVTK from the build tree\n"
-  "export PYTHONPATH=\"${CMAKE_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}\${PYTHONPATH:+:\$PYTHONPATH}\"\n"
-  "export PATH=\"${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}:\$PATH\"\n")
+  "export PYTHONPATH=\"${PROJECT_BINARY_DIR}/${MOCAP_PYTHON_DESTINATION}\${PYTHONPATH:+:\$PYTHONPATH}\"\n"
+  "export PATH=\"${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}:\$PATH\"\n")

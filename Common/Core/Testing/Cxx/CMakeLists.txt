@@ -12,3 +12,19 @@ mocap_add_gtest(TestMocapAtomicFile
   SOURCES TestMocapAtomicFile.cxx
   LINK MocapVTK::CommonCore
   LABELS unit)
+mocap_add_gtest(TestMocapTakeReader
+  SOURCES TestMocapTakeReader.cxx
+  LINK MocapVTK::CommonCore
+  LABELS unit)
+mocap_add_gtest(TestMocapTextLines
+  SOURCES TestMocapTextLines.cxx
+  LINK MocapVTK::CommonCore
+  LABELS unit)
+mocap_add_gtest(TestMocapParallel
+  SOURCES TestMocapParallel.cxx
+  LINK MocapVTK::CommonCore
+  LABELS unit)
+mocap_add_gtest(TestMocapMappedFile
+  SOURCES TestMocapMappedFile.cxx
+  LINK MocapVTK::CommonCore
+  LABELS unit)

@@ -145,7 +145,11 @@ TEST(TakeView, CountsMissingSamples)
 TEST(Take, LengthUnits)
 {
   EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("mm"), 1.0);
-  EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("CM"), 10.0);
+  EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("cm"), 10.0);
+  // case-exact: "CM", "M" and "Mm" (megametres) are not known
+  EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("CM"), 0.0);
+  EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("M"), 0.0);
+  EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("Mm"), 0.0);
   EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("metres"), 1000.0);
   EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("in"), 25.4);
   EXPECT_EQ(vtkMocapTake::MillimetresPerUnit("feet"), 304.8);

@@ -1,5 +1,6 @@
 #include "MocapTakeArrays.h"
 #include "MocapTakeView.h"
+#include "MocapTestRead.h"
 #include "MocapTestSupport.h"
 #include "vtkMocapBVHReader.h"
 #include "vtkMocapTake.h"
@@ -7,6 +8,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
@@ -42,13 +44,7 @@ void ReadOrFail(Read& r, const std::string& path)
 // Reads `path`, which must fail; returns the VTK messages.
 std::string ReadMustFail(const std::string& path)
 {
-  ExpectVTKMessages expect;
-  vtkNew<vtkMocapBVHReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  return expect.Text();
+  return mocap::testing::ExpectRejected<vtkMocapBVHReader>(path).Messages;
 }
 
 Eigen::Matrix3d Rx(double d)
@@ -161,7 +157,8 @@ TEST(BVHReader, SeveralRoots)
   ReadOrFail(r, WriteTemporaryFile("roots.bvh", text));
   ASSERT_EQ(r.View.Joints(), 2);
   EXPECT_EQ(r.View.Parents()[1], -1);
-  EXPECT_TRUE(r.View.Position(0, 1).isApprox(Eigen::Vector3d(9, 5, 6)));
+  // B's position channels replace its OFFSET (5, 0, 0), as on every joint (TakeModel.md)
+  EXPECT_TRUE(r.View.Position(0, 1).isApprox(Eigen::Vector3d(4, 5, 6)));
   EXPECT_DOUBLE_EQ(r.View.FrameRate(), 2.0);
 }
 
@@ -457,4 +454,95 @@ TEST(BVHReaderBadInput, UnknownChannelAndBadOffset)
   EXPECT_NE(messages.find("line 9: OFFSET of 'Knee' needs 3 finite numbers, found 'CHANNELS'"),
             std::string::npos)
     << messages;
+}
+
+// ---- defects found on files from other tools (issues 8 and 9) ----
+
+TEST(BVHReader, PositionChannelsOnEveryJointReplaceTheOffset)
+{
+  // A MotionBuilder-style file: six channels on every joint, whose position channels hold the
+  // joint's whole local translation (equal to OFFSET in the rest pose). Hip at (1, 2, 3);
+  // Knee's local translation (10, 0, 0) in the file's channels, not OFFSET + channels
+  // (20, 0, 0); End Site 5 below the knee.
+  const std::string text = "HIERARCHY\nROOT Hip\n{\n  OFFSET 0 0 0\n"
+                           "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+                           "Yrotation\n  JOINT Knee\n  {\n    OFFSET 10 0 0\n"
+                           "    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+                           "Yrotation\n    End Site\n    {\n      OFFSET 0 -5 0\n    }\n  }\n}\n"
+                           "MOTION\nFrames: 2\nFrame Time: 0.04\n"
+                           "1 2 3 0 0 0 10 0 0 0 0 0\n"
+                           "1 2 3 0 0 0 12 0 0 0 0 90\n";
+  Read r;
+  ReadOrFail(r, WriteTemporaryFile("six.bvh", text));
+  ASSERT_EQ(r.View.Joints(), 3);
+  EXPECT_NEAR((r.View.Position(0, 1) - Eigen::Vector3d(11, 2, 3)).norm(), 0, 1e-12);
+  EXPECT_NEAR((r.View.Position(0, 2) - Eigen::Vector3d(11, -3, 3)).norm(), 0, 1e-12);
+  // frame 1: the knee's channel says 12 along x, and it turns 90 degrees about y: the End
+  // Site's (0, -5, 0) does not move under a turn about y
+  EXPECT_NEAR((r.View.Position(1, 1) - Eigen::Vector3d(13, 2, 3)).norm(), 0, 1e-12);
+  EXPECT_NEAR((r.View.Position(1, 2) - Eigen::Vector3d(13, -3, 3)).norm(), 0, 1e-12);
+}
+
+TEST(BVHReaderBadInput, EmptyFrameTimeIsAnErrorNotTheFirstValue)
+{
+  // Read as the frame time, the first motion value 0.5 would give 2 Hz and drop a row.
+  std::string text = TwoJoints;
+  text.replace(text.find("Frame Time: .0083333"), 20, "Frame Time:");
+  text.replace(text.find("1 2 3 90 0 0 0 0 0"), 1, "0.5");
+  const std::string messages = ReadMustFail(WriteTemporaryFile("notime.bvh", text));
+  EXPECT_NE(messages.find("line 18: 'Frame Time:' has no value on its line"), std::string::npos)
+    << messages;
+  text = TwoJoints;
+  text.replace(text.find("Frames: 2"), 9, "Frames:");
+  EXPECT_NE(ReadMustFail(WriteTemporaryFile("noframes.bvh", text))
+              .find("line 17: 'Frames:' has no value on its line"),
+    std::string::npos);
+}
+
+TEST(BVHReader, HugeFrameCountIsQuotedAsWritten)
+{
+  std::string text = TwoJoints;
+  text.replace(text.find("Frames: 2"), 9, "Frames: 2e19");
+  ExpectVTKMessages expect;
+  Read r;
+  ReadOrFail(r, WriteTemporaryFile("2e19.bvh", text));
+  EXPECT_EQ(r.View.Frames(), 2);
+  EXPECT_NE(expect.Text().find("'Frames: 2e19' but 2 motion rows follow"), std::string::npos)
+    << expect.Text();
+  EXPECT_EQ(expect.Text().find("9000000000000000000"), std::string::npos) << expect.Text();
+  // The information keys do not believe the header either.
+  EXPECT_EQ(r.Reader->GetOutputInformation(0)->Get(vtkMocapTake::NUMBER_OF_FRAMES()), 2);
+}
+
+TEST(BVHReader, InformationWithoutReadingTheMotion)
+{
+  // A file larger than the header prefix, whose last row is damaged: UpdateInformation answers
+  // from the hierarchy and the MOTION header alone, so it does not see the damage; Update does.
+  std::string text = TwoJoints;
+  const std::size_t rows = 200000; // 7 MB
+  text.replace(text.find("Frames: 2"), 9, "Frames: " + std::to_string(rows + 2));
+  std::string body;
+  for (std::size_t i = 0; i < rows - 1; ++i)
+  {
+    body += "1.0 2.0 3.0 0.0 0.0 0.0 0.0 0.0 0.0\n";
+  }
+  body += "1.0 2.0 3.0 0.0 0.0 0.0 0.0 0.0 x\n";
+  const std::string path = WriteTemporaryFile("info.bvh", text + body);
+  vtkNew<vtkMocapBVHReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  vtkIdType frames = 0;
+  int joints = 0;
+  double rate = 0.0, start = -1.0;
+  ASSERT_TRUE(vtkMocapTake::GetTakeInformation(
+    reader->GetOutputInformation(0), frames, joints, rate, start));
+  EXPECT_EQ(frames, static_cast<vtkIdType>(rows + 2));
+  EXPECT_EQ(joints, 3);
+  EXPECT_DOUBLE_EQ(rate, 120.0);
+  EXPECT_DOUBLE_EQ(start, 0.0);
+  ExpectVTKMessages expect;
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::FileFormatError);
+  EXPECT_NE(expect.Text().find("not a finite number"), std::string::npos) << expect.Text();
 }

@@ -9,4 +9,5 @@ mocap_add_gtest(TestMocapC3DWriter
 mocap_add_gtest(TestMocapC3DBadInput
   SOURCES TestMocapC3DBadInput.cxx
   LINK MocapVTK::IOC3D MocapVTK::CommonCore
-  LABELS unit)
+  LABELS unit
+  TIMEOUT 60)

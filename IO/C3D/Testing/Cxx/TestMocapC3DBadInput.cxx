@@ -2,13 +2,19 @@
 // names the file and the problem (or, for counts that disagree with the file, a warning and what
 // is really there), an error code, no output, no crash and no allocation from a count.
 #include "MocapC3DFile.h"
+#include "MocapTestRead.h"
 #include "MocapTestSupport.h"
 #include "vtkMocapC3DReader.h"
 #include "vtkMocapTake.h"
 
+#include "vtkDataArray.h"
 #include "vtkErrorCode.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +23,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+
+#include <sys/stat.h>
 
 namespace
 {
@@ -79,15 +87,7 @@ std::string Save(const std::string& name, const std::vector<std::uint8_t>& bytes
 // Reads `path`, expects failure with a message that names the file and contains `what`.
 void ExpectError(const std::string& path, const std::string& what)
 {
-  vtkNew<vtkMocapC3DReader> reader;
-  reader->SetFileName(path.c_str());
-  mocap::testing::ExpectVTKMessages expect;
-  reader->Update();
-  EXPECT_NE(expect.Text().find(path), std::string::npos) << expect.Text();
-  EXPECT_NE(expect.Text().find(what), std::string::npos) << expect.Text();
-  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_EQ(reader->GetAnalogOutput()->GetNumberOfColumns(), 0);
+  mocap::testing::ExpectRejected<vtkMocapC3DReader>(path, what);
 }
 
 // Reads `path`, expects success with a warning containing `what`; returns the frame count.
@@ -280,5 +280,145 @@ TEST(TestMocapC3DBadInput, EveryTruncationOfASmallFile)
     const bool ok = mocap::c3d::DecodeBuffer(bytes.data(), n, d, error);
     EXPECT_TRUE(ok || !error.empty()) << n;
   }
+}
+// ---- hostile files of the data-safety issue (8) and files from other vendors (9) ----
+
+// Overwrite the Int16 value of scalar parameter `name` in serialised `bytes`.
+void PatchInt16(std::vector<std::uint8_t>& bytes, const std::string& name, std::int16_t value)
+{
+  auto it = std::search(bytes.begin() + 512, bytes.end(), name.begin(), name.end());
+  ASSERT_NE(it, bytes.end()) << name;
+  // name, offset (2), type (1), dimension count (1), then the value
+  const std::size_t at = static_cast<std::size_t>(it - bytes.begin()) + name.size() + 4;
+  std::memcpy(bytes.data() + at, &value, 2);
+}
+
+TEST(TestMocapC3DBadInput, ScaleZeroInAFloatFileReadsTheFloats)
+{
+  // POINT:SCALE 0 (and the header's): read as an integer file, every coordinate was 0 and
+  // marked valid. The data section holds the frames as floats, and the floats are 1.0.
+  const std::string path = Save("scale0.c3d", MakeFile(3, 10, [](File& f) {
+    f.Ensure("POINT", "SCALE").SetFloat({ 0.0f });
+    f.Head.Scale = 0.0f;
+  }));
+  vtkNew<vtkMocapC3DReader> reader;
+  reader->SetFileName(path.c_str());
+  mocap::testing::ExpectVTKMessages expect;
+  reader->Update();
+  EXPECT_NE(expect.Text().find("POINT:SCALE is 0"), std::string::npos) << expect.Text();
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 10);
+  EXPECT_DOUBLE_EQ(reader->GetOutput()->GetPoint(7)[1], 1.0);
+  // Integer-sized data cannot be floats: then it is an error, not a take of zeros.
+  auto bytes = MakeFile(3, 10, [](File& f) {
+    f.Ensure("POINT", "SCALE").SetFloat({ 0.0f });
+    f.Head.Scale = 0.0f;
+  });
+  bytes.resize(bytes.size() - 10 * (16 * 3 + 8) / 2 - 1);
+  ExpectError(Save("scale0-int.c3d", bytes), "integer coordinates would all be 0");
+}
+
+TEST(TestMocapC3DBadInput, DataStartInsideTheParameters)
+{
+  auto bytes = MakeFile(3, 10);
+  bytes[16] = 2; // header word 9: block 2, where the parameters are
+  bytes[17] = 0;
+  PatchInt16(bytes, "DATA_START", 2);
+  ExpectError(Save("datastart.c3d", bytes), "inside the parameter section");
+  // Only POINT:DATA_START wrong: the header's block is used, with a warning.
+  auto one = MakeFile(3, 10);
+  PatchInt16(one, "DATA_START", 2);
+  EXPECT_EQ(ExpectWarning(Save("datastart2.c3d", one), "points into the parameter section"), 10);
+}
+
+TEST(TestMocapC3DBadInput, ImplausibleCoordinatesAreReported)
+{
+  auto bytes = MakeFile(1, 2);
+  const float huge = 7e28f;
+  std::memcpy(bytes.data() + bytes.size() - 24, &huge, 4); // frame 1, x
+  EXPECT_EQ(ExpectWarning(Save("huge-values.c3d", bytes), "beyond 1e8"), 2);
+}
+
+TEST(TestMocapC3DBadInput, AnalogOnlyFileHasTheAnalogFrames)
+{
+  // No markers: 10 frames of 2 analog samples. The take had 0 frames and 0 duration.
+  const std::string path = Save("analog-only.c3d", MakeFile(0, 10));
+  vtkNew<vtkMocapC3DReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfJoints(reader->GetOutput()), 0);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 10);
+  EXPECT_EQ(vtkMocapTake::Validate(reader->GetOutput()), "");
+  EXPECT_EQ(reader->GetAnalogOutput()->GetNumberOfRows(), 20);
+  EXPECT_EQ(reader->GetOutputInformation(0)->Get(vtkMocapTake::NUMBER_OF_FRAMES()), 10);
+}
+
+TEST(TestMocapC3DBadInput, ManyAnalogChannelsInATinyFile)
+{
+  // ANALOG:USED 65535 with equal labels in a file of a few kB: bounded work (this took
+  // minutes when making the labels unique was quadratic), no frame fits, nothing allocated
+  // from the count.
+  const auto bytes = MakeFile(3, 10, [](File& f) {
+    f.Ensure("ANALOG", "USED").SetInt16({ -1 });
+    f.Head.AnalogPerFrame = 65535;
+    f.Head.AnalogSamplesPerFrame = 1;
+  });
+  EXPECT_EQ(ExpectWarning(Save("many-analog.c3d", bytes), "complete frames are there"), 0);
+  std::vector<std::string> labels(65535, "CH");
+  labels = mocap::c3d::UniqueLabels(labels);
+  EXPECT_EQ(labels[0], "CH");
+  EXPECT_EQ(labels[1], "CH_2");
+  EXPECT_EQ(labels[65534], "CH_65535");
+}
+
+TEST(TestMocapC3DBadInput, NamedPipeIsRefused)
+{
+  const std::string fifo = mocap::testing::TemporaryFile("pipe.c3d");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectError(fifo, "not a regular file");
+}
+
+TEST(TestMocapC3DBadInput, ResidualFollowsTheUnits)
+{
+  // Residual word 2.0 with POINT:SCALE -0.1: residual 0.2 mm, so 0.0002 m.
+  const std::string path = Save("residual.c3d", MakeFile(1, 2, [](File& f) {
+    f.Ensure("POINT", "UNITS").SetString("mm");
+  }));
+  vtkNew<vtkMocapC3DReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetOutputUnits("m");
+  reader->Update();
+  auto* residual = reader->GetOutput()->GetPointData()->GetArray("Residual");
+  ASSERT_NE(residual, nullptr);
+  EXPECT_NEAR(residual->GetTuple1(0), 0.0002, 1e-10); // the scale is the float -0.1f
+  EXPECT_DOUBLE_EQ(reader->GetOutput()->GetPoint(0)[0], 0.001);
+  EXPECT_EQ(vtkMocapTake::GetUnits(reader->GetOutput()), "m");
+  // "M" is not metres (nor "Mm" millimetres): refused, as by every reader.
+  mocap::testing::ExpectRejected<vtkMocapC3DReader>(
+    path, "unknown OutputUnits 'M'", [](vtkMocapC3DReader* r) { r->SetOutputUnits("M"); });
+}
+
+TEST(TestMocapC3DBadInput, EventsGroupOfBKIN)
+{
+  // BKIN Dexterit-E keeps its events in EVENTS (not EVENT), TIMES in seconds.
+  const std::string path = Save("bkin.c3d", MakeFile(1, 10, [](File& f) {
+    f.Ensure("EVENTS", "USED").SetInt16({ 2 });
+    f.Ensure("EVENTS", "LABELS").SetStrings({ "TARGET_ON", "REACH" }, 9);
+    f.Ensure("EVENTS", "DESCRIPTIONS").SetStrings({ "target shown", "hand left" }, 12);
+    f.Ensure("EVENTS", "TIMES").SetFloat({ 0.02f, 0.07f });
+  }));
+  vtkNew<vtkMocapC3DReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+  auto* labels = vtkStringArray::SafeDownCast(fd->GetAbstractArray("EventLabels"));
+  auto* descriptions = vtkStringArray::SafeDownCast(fd->GetAbstractArray("EventDescriptions"));
+  auto* times = vtkDataArray::SafeDownCast(fd->GetAbstractArray("EventTimes"));
+  ASSERT_TRUE(labels && descriptions && times);
+  ASSERT_EQ(labels->GetNumberOfValues(), 2);
+  EXPECT_EQ(labels->GetValue(1), "REACH");
+  EXPECT_EQ(descriptions->GetValue(0), "target shown");
+  EXPECT_NEAR(times->GetTuple1(1), 0.07, 1e-7);
 }
 } // namespace

@@ -1,6 +1,7 @@
 // vtkMocapHDF5Reader on bad input: each kind gives one error that names the file and the
 // problem, an error code, empty outputs and no crash. Plus versions and caching.
 #include "MocapHDF5TestTakes.h"
+#include "MocapTestRead.h"
 #include "MocapTestSupport.h"
 #include "vtkMocapHDF5Reader.h"
 #include "vtkMocapHDF5Writer.h"
@@ -41,19 +42,9 @@ std::string WriteGoodFile(const std::string& name, vtkIdType frames = 40, int jo
 // Reads `path`, expecting failure; returns the VTK messages.
 std::string ReadFails(const std::string& path, const char* takeName = "")
 {
-  vtkNew<vtkMocapHDF5Reader> reader;
-  reader->SetFileName(path.c_str());
-  reader->SetTakeName(takeName);
-  ExpectVTKMessages expect;
-  reader->Update();
-  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_EQ(reader->GetOutput()->GetFieldData()->GetNumberOfArrays(), 0);
-  EXPECT_EQ(reader->GetAnalogOutput()->GetNumberOfColumns(), 0);
-  EXPECT_EQ(expect.Messages().size() >= 1, true);
-  EXPECT_NE(expect.Text().find(path + ": "), std::string::npos) << expect.Text();
-  EXPECT_EQ(reader->GetLastError().empty(), false);
-  return expect.Text();
+  return mocap::testing::ExpectRejected<vtkMocapHDF5Reader>(
+    path, path + ": ", [takeName](vtkMocapHDF5Reader* r) { r->SetTakeName(takeName); })
+    .Messages;
 }
 
 void Contains(const std::string& text, const std::string& part)
@@ -65,7 +56,7 @@ void Contains(const std::string& text, const std::string& part)
 TEST(MocapHDF5Reader, MissingFile)
 {
   const std::string path = TemporaryFile("missing.h5");
-  Contains(ReadFails(path), "does not exist");
+  Contains(ReadFails(path), "no such file");
 }
 
 TEST(MocapHDF5Reader, Directory)

@@ -24,14 +24,7 @@ using Read = mocap::testing::ReadTake<vtkMocapOpenSimSTOReader>;
 
 void ExpectRejected(const std::string& path, const std::string& where)
 {
-  mocap::testing::ExpectVTKMessages expect;
-  vtkNew<vtkMocapOpenSimSTOReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(expect.Text().find(path), std::string::npos) << expect.Text();
-  EXPECT_NE(expect.Text().find(where), std::string::npos) << expect.Text();
+  mocap::testing::ExpectRejected<vtkMocapOpenSimSTOReader>(path, where);
 }
 
 const std::string Header =
@@ -187,4 +180,21 @@ TEST(OpenSimSTOReaderBadInput, NaNAndInfText)
   ExpectRejected(mocap::testing::WriteTemporaryFile("nanrate.sto",
                    "DataRate=nan\nDataType=Quaternion\nendheader\ntime\ta\n0\t1,0,0,0\n"),
     "DataRate 'nan'");
+}
+
+TEST(OpenSimSTOReaderBadInput, UnitsFollowTheRuleOfEveryReader)
+{
+  // An .sto of no stated unit asked for metres was labelled metres (exit 0) where a .csv of
+  // no stated unit was refused: one rule now, in vtkMocapTakeReader, for every reader.
+  const std::string path = mocap::testing::WriteTemporaryFile(
+    "nounits.sto", Header + "time\tpelvis_imu\n0\t1,0,0,0\n0.02\t1,0,0,0\n");
+  mocap::testing::ExpectRejected<vtkMocapOpenSimSTOReader>(path, "cannot convert lengths from ''",
+    [](vtkMocapOpenSimSTOReader* r) { r->SetOutputUnits("m"); });
+  const std::string csv = mocap::testing::WriteTemporaryFile(
+    "nounits.csv", "MocapSensorTable,1\nFrameRate,50\ntime,m.x,m.y,m.z\n0,1,2,3\n");
+  mocap::testing::ExpectRejected<vtkMocapSensorTableReader>(csv, "cannot convert lengths from ''",
+    [](vtkMocapSensorTableReader* r) { r->SetOutputUnits("m"); });
+  // "Mm" is megametres, not millimetres: not a unit any reader knows.
+  mocap::testing::ExpectRejected<vtkMocapSensorTableReader>(csv, "unknown OutputUnits 'Mm'",
+    [](vtkMocapSensorTableReader* r) { r->SetOutputUnits("Mm"); });
 }

@@ -26,14 +26,7 @@ using Read = mocap::testing::ReadTake<vtkMocapSensorTableReader>;
 
 void ExpectRejected(const std::string& path, const std::string& where)
 {
-  mocap::testing::ExpectVTKMessages expect;
-  vtkNew<vtkMocapSensorTableReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(expect.Text().find(path), std::string::npos) << expect.Text();
-  EXPECT_NE(expect.Text().find(where), std::string::npos) << expect.Text();
+  mocap::testing::ExpectRejected<vtkMocapSensorTableReader>(path, where);
 }
 
 const std::string Header = "MocapSensorTable,1\nFrameRate,100\nUnits,mm\nUpAxis,Y\n"

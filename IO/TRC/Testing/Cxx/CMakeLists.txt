@@ -6,7 +6,3 @@ mocap_add_gtest(TestMocapTRCWriter
   SOURCES TestMocapTRCWriter.cxx
   LINK MocapVTK::IOTRC MocapVTK::CommonCore
   LABELS data)
-mocap_add_gtest(TestMocapTextLines
-  SOURCES TestMocapTextLines.cxx
-  LINK MocapVTK::IOTRC MocapVTK::CommonCore
-  LABELS unit)

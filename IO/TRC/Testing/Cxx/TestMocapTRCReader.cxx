@@ -11,6 +11,7 @@
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -18,8 +19,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -28,14 +35,7 @@ using Read = mocap::testing::ReadTake<vtkMocapTRCReader>;
 // A file the reader must reject: an error naming the file and `where`, an error code, no take.
 void ExpectRejected(const std::string& path, const std::string& where)
 {
-  mocap::testing::ExpectVTKMessages expect;
-  vtkNew<vtkMocapTRCReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(expect.Text().find(path), std::string::npos) << expect.Text();
-  EXPECT_NE(expect.Text().find(where), std::string::npos) << expect.Text();
+  mocap::testing::ExpectRejected<vtkMocapTRCReader>(path, where);
 }
 
 const char* const ExampleHeader = "PathFileType\t4\t(X/Y/Z)\tq.trc\n"
@@ -273,7 +273,7 @@ TEST(TRCReader, OutputUnits)
   reader->SetOutputUnits("furlong");
   mocap::testing::ExpectVTKMessages expect;
   reader->Update();
-  EXPECT_NE(expect.Text().find("cannot convert from units 'mm' to 'furlong'"), std::string::npos)
+  EXPECT_NE(expect.Text().find("unknown OutputUnits 'furlong'"), std::string::npos)
     << expect.Text();
 }
 
@@ -419,4 +419,162 @@ TEST(TRCFormat, ParseNumber)
   EXPECT_EQ(kind("0x10"), NumberKind::Bad);
   EXPECT_EQ(kind("+-1"), NumberKind::Bad);
   EXPECT_EQ(kind("1e-400"), NumberKind::Value);
+}
+TEST(TRCReader, ReparsesAChangedFile)
+{
+  auto file = [](const std::string& rows, int frames) {
+    return "PathFileType\t4\t(X/Y/Z)\tc.trc\n"
+           "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+           "100\t100\t" +
+      std::to_string(frames) +
+      "\t1\tmm\n"
+      "Frame#\tTime\tM\t\t\n"
+      "\t\tX1\tY1\tZ1\n" +
+      rows;
+  };
+  const std::string path =
+    mocap::testing::WriteTemporaryFile("changed.trc", file("1\t0\t1\t2\t3\n", 1));
+  vtkNew<vtkMocapTRCReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 1);
+
+  // a longer file under the same name
+  mocap::testing::WriteTemporaryFile(
+    "changed.trc", file("1\t0\t1\t2\t3\n2\t0.01\t4\t5\t6\n", 2));
+  reader->Modified();
+  reader->Update();
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 2);
+
+  // the same size, a later time
+  mocap::testing::WriteTemporaryFile(
+    "changed.trc", file("1\t0\t7\t8\t9\n2\t0.01\t4\t5\t6\n", 2));
+  std::filesystem::last_write_time(
+    path, std::filesystem::last_write_time(path) + std::chrono::seconds(2));
+  reader->Modified();
+  reader->Update();
+  double p[3] = { 0.0, 0.0, 0.0 };
+  reader->GetOutput()->GetPoint(0, p);
+  EXPECT_DOUBLE_EQ(p[0], 7.0);
+}
+
+// ---- files from other tools and hostile files (issues 8 and 9) ----
+
+TEST(TRCReader, FirstLineSeparatedBySpaces)
+{
+  // OpenSim's Rajagopal example: "PathFileType  4<TAB>(X/Y/Z)<TAB>..." (spaces after the key).
+  const std::string path = mocap::testing::WriteTemporaryFile("spaces.trc",
+    "PathFileType  4\t(X/Y/Z)\tmarkers.trc\n"
+    "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+    "100\t100\t2\t1\tm\n"
+    "Frame#\tTime\tRASI\t\t\n"
+    "\t\tX1\tY1\tZ1\n"
+    "1\t0\t1\t2\t3\n"
+    "2\t0.01\t4\t5\t6\n");
+  Read r(path);
+  ASSERT_TRUE(r.Bind());
+  EXPECT_EQ(r.View.Frames(), 2);
+  EXPECT_EQ(r.View.JointNames()[0], "RASI");
+  EXPECT_DOUBLE_EQ(r.View.Position(1, 0).z(), 6.0);
+  EXPECT_EQ(r.Reader->GetErrorCode(), vtkErrorCode::NoError);
+}
+
+TEST(TRCReader, NoMarkersIsATakeOfFramesWithoutJoints)
+{
+  // NumMarkers 0 and only the Frame# and Time columns: BTK reads it as frames, no markers.
+  const std::string path = mocap::testing::WriteTemporaryFile("nomarkers.trc",
+    "PathFileType\t4\t(X/Y/Z)\tempty.trc\n"
+    "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+    "50\t50\t3\t0\tmm\n"
+    "Frame#\tTime\n"
+    "\n"
+    "1\t0.00\n2\t0.02\n3\t0.04\n");
+  Read r(path);
+  ASSERT_TRUE(r.Bind());
+  EXPECT_EQ(r.View.Joints(), 0);
+  EXPECT_EQ(r.View.Frames(), 3);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(r.Take), 3);
+  EXPECT_DOUBLE_EQ(r.View.FrameRate(), 50.0);
+}
+
+TEST(TRCReader, InformationFromTheHeader)
+{
+  // A file larger than the header prefix, whose last row is damaged: UpdateInformation answers
+  // from the header (NumFrames, DataRate, the names, the first Time) without reading the rows.
+  std::string text = "PathFileType\t4\t(X/Y/Z)\tbig.trc\n"
+                     "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+                     "200\t200\t60000\t1\tmm\n"
+                     "Frame#\tTime\tM\t\t\n"
+                     "\t\tX1\tY1\tZ1\n";
+  for (int f = 0; f < 59999; ++f)
+  {
+    text += std::to_string(f + 1) + "\t" + std::to_string(0.25 + f / 200.0) +
+      "\t1.000000\t2.000000\t3.000000\n";
+  }
+  text += "60000\t300.245\t1\tbad\t3\n";
+  const std::string path = mocap::testing::WriteTemporaryFile("big.trc", text);
+  vtkNew<vtkMocapTRCReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  vtkIdType frames = 0;
+  int joints = 0;
+  double rate = 0.0, start = 0.0;
+  ASSERT_TRUE(vtkMocapTake::GetTakeInformation(
+    reader->GetOutputInformation(0), frames, joints, rate, start));
+  EXPECT_EQ(frames, 60000);
+  EXPECT_EQ(joints, 1);
+  EXPECT_DOUBLE_EQ(rate, 200.0);
+  EXPECT_DOUBLE_EQ(start, 0.25);
+  mocap::testing::ExpectVTKMessages expect;
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::FileFormatError);
+  EXPECT_NE(expect.Text().find("'bad' is not a number"), std::string::npos) << expect.Text();
+}
+
+TEST(TRCReader, LongBlankLineCostsNoMemoryBeyondItsBytes)
+{
+  // 64 MB of tabs on one line made one 16-byte field per tab (22x the line in memory, 2.2 GB
+  // for 100 MB). Parsed in a child whose address space is capped at what it uses now plus
+  // 256 MB, so that the old cost fails the test with bad_alloc.
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves the address space this test caps";
+#else
+  std::string text = "PathFileType\t4\t(X/Y/Z)\tblank.trc\n"
+                     "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+                     "100\t100\t2\t1\tmm\n"
+                     "Frame#\tTime\tM\t\t\n"
+                     "\t\tX1\tY1\tZ1\n"
+                     "1\t0\t1\t2\t3\n";
+  text += std::string(64u << 20, '\t') + "\n";
+  text += "2\t0.01\t4\t5\t6\n";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    const rlim_t cap = static_cast<rlim_t>(pages) * ::sysconf(_SC_PAGESIZE) + (256u << 20);
+    const struct rlimit limit = { cap, cap };
+    ::setrlimit(RLIMIT_AS, &limit);
+    int status = 3;
+    try
+    {
+      mocap::trc::Table table;
+      std::string error;
+      std::vector<std::string> warnings;
+      const bool ok = mocap::trc::Parse(text.data(), text.size(), table, error, warnings);
+      status = ok && table.Frames() == 2 ? 0 : 1;
+    }
+    catch (const std::bad_alloc&)
+    {
+      status = 2;
+    }
+    ::_exit(status);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: wrong result, 2: out of memory";
+#endif
 }

@@ -1,14 +1,8 @@
 // The text-table pieces that the TRC and sensor-table kernels share (Common/Core
-// MocapTextLines, MocapFileStamp), and the TRC reader's re-parse when its file changes. The
-// expected values are written out by hand from the inputs.
+// MocapTextLines, MocapFileStamp). The expected values are written out by hand from the inputs.
 #include "MocapFileStamp.h"
 #include "MocapTestSupport.h"
 #include "MocapTextLines.h"
-#include "vtkMocapTRCReader.h"
-#include "vtkMocapTake.h"
-
-#include "vtkNew.h"
-#include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
 
@@ -60,6 +54,21 @@ TEST(TextLines, Splitting)
   EXPECT_EQ(text::Quote(std::string(41, 'x')), "'" + std::string(40, 'x') + "...'");
 }
 
+TEST(TextLines, Printable)
+{
+  EXPECT_EQ(text::Printable("LASI RKNE"), "LASI RKNE");
+  EXPECT_EQ(text::Printable("tab\there"), "tab\\x09here");
+  EXPECT_EQ(text::Printable(std::string("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(text::Printable("\x1b[31mred"), "\\x1B[31mred"); // a terminal escape, defused
+  EXPECT_EQ(text::Printable("caf\xc3\xa9"), "caf\xc3\xa9");     // UTF-8 e-acute kept
+  EXPECT_EQ(text::Printable("caf\xe9"), "caf\\xE9");             // Latin-1 e-acute escaped
+  EXPECT_EQ(text::Printable("\xc3"), "\\xC3");                  // cut sequence
+  EXPECT_EQ(text::Printable("\xc0\xaf"), "\\xC0\\xAF");          // overlong '/'
+  EXPECT_EQ(text::Printable("\xed\xa0\x80"), "\\xED\\xA0\\x80"); // a UTF-16 surrogate
+  EXPECT_EQ(text::Printable("\xf0\x9f\x98\x80"), "\xf0\x9f\x98\x80"); // U+1F600 kept
+  EXPECT_EQ(text::Printable("\x7f"), "\\x7F");
+}
+
 TEST(TextLines, Numbers)
 {
   double v = 0.0;
@@ -99,42 +108,4 @@ TEST(FileStamp, MatchesOnlyTheSameUnchangedFile)
   std::filesystem::last_write_time(
     path, std::filesystem::last_write_time(path) + std::chrono::seconds(2));
   EXPECT_FALSE(first.Matches(mocap::FileStamp(path)));
-}
-
-TEST(TRCReader, ReparsesAChangedFile)
-{
-  auto file = [](const std::string& rows, int frames) {
-    return "PathFileType\t4\t(X/Y/Z)\tc.trc\n"
-           "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
-           "100\t100\t" +
-      std::to_string(frames) +
-      "\t1\tmm\n"
-      "Frame#\tTime\tM\t\t\n"
-      "\t\tX1\tY1\tZ1\n" +
-      rows;
-  };
-  const std::string path =
-    mocap::testing::WriteTemporaryFile("changed.trc", file("1\t0\t1\t2\t3\n", 1));
-  vtkNew<vtkMocapTRCReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 1);
-
-  // a longer file under the same name
-  mocap::testing::WriteTemporaryFile(
-    "changed.trc", file("1\t0\t1\t2\t3\n2\t0.01\t4\t5\t6\n", 2));
-  reader->Modified();
-  reader->Update();
-  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 2);
-
-  // the same size, a later time
-  mocap::testing::WriteTemporaryFile(
-    "changed.trc", file("1\t0\t7\t8\t9\n2\t0.01\t4\t5\t6\n", 2));
-  std::filesystem::last_write_time(
-    path, std::filesystem::last_write_time(path) + std::chrono::seconds(2));
-  reader->Modified();
-  reader->Update();
-  double p[3] = { 0.0, 0.0, 0.0 };
-  reader->GetOutput()->GetPoint(0, p);
-  EXPECT_DOUBLE_EQ(p[0], 7.0);
 }
