@@ -18,7 +18,7 @@ if (TARGET MocapVTK::FiltersInterpolation)
   target_link_libraries(BenchGapFillAccuracy PRIVATE
     MocapApplicationSupport MocapVTK::FiltersInterpolation MocapVTK::CommonCore)
   set_target_properties(BenchGapFillAccuracy PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/benchmarks")
+    RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/benchmarks")
 endif ()
 if (TARGET MocapVTK::FiltersInterpolation)
   mocap_add_benchmark(BenchGapFill
