@@ -2,6 +2,7 @@
 // its first or second derivative, and optionally the angle table as CSV.
 #include "MocapApplication.h"
 #include "MocapAtomicFile.h"
+#include "MocapIndexView.h"
 #include "MocapOutputs.h"
 #include "MocapTakeIO.h"
 #include "vtkMocapBodyMap.h"
@@ -22,6 +23,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -43,6 +45,21 @@ void WriteCSV(vtkImageData* index, vtkImageData* values, const std::string& valu
   index->GetSpacing(spacing);
   index->GetOrigin(origin);
   std::string error;
+  // The take's events (C3D foot strikes, ...) at their nearest frames, in a last column.
+  mocap::index::IndexView view;
+  std::vector<std::string> events(static_cast<std::size_t>(dims[0]));
+  if (view.Bind(index, error))
+  {
+    for (const auto& e : view.Events())
+    {
+      std::string& cell = events[static_cast<std::size_t>(e.Frame)];
+      cell += (cell.empty() ? "" : ";") +
+        (e.Context.empty() || e.Context == "General" ? "" : e.Context + " ") + e.Label;
+    }
+  }
+  error.clear();
+  const bool withEvents =
+    std::any_of(events.begin(), events.end(), [](const std::string& e) { return !e.empty(); });
   const bool ok = mocap::WriteStreamAtomically(
     path,
     [&](std::ostream& out, std::string&) {
@@ -51,7 +68,7 @@ void WriteCSV(vtkImageData* index, vtkImageData* values, const std::string& valu
       {
         out << "," << names->GetValue(r);
       }
-      out << "\n";
+      out << (withEvents ? ",Events" : "") << "\n";
       char buffer[64];
       for (int f = 0; f < dims[0]; ++f)
       {
@@ -62,6 +79,17 @@ void WriteCSV(vtkImageData* index, vtkImageData* values, const std::string& valu
           const double v = array->GetValue(static_cast<vtkIdType>(r) * dims[0] + f);
           std::snprintf(buffer, sizeof(buffer), "%.17g", v);
           out << "," << (v == v ? buffer : "nan");
+        }
+        if (withEvents)
+        {
+          // Labels are plain words; quoted (RFC 4180) should one hold a comma or a quote.
+          const std::string& e = events[static_cast<std::size_t>(f)];
+          std::string quoted;
+          for (char c : e)
+          {
+            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+          }
+          out << "," << (e.find_first_of(",\"\n") == std::string::npos ? e : "\"" + quoted + "\"");
         }
         out << "\n";
       }
@@ -86,14 +114,19 @@ int main(int argc, char** argv)
   mocap::app::ReadOptions options;
   double velocityScale = 360.0, accelerationScale = 7200.0, window = 0.125;
   cli.add_option("IN", input, "the take (.bvh, .c3d, .trc, .h5, ...)")->required();
-  cli.add_option("OUT", output, "the picture to write (.png)")->required();
+  bool explain = false;
+  cli.add_option("OUT", output, "the picture to write (.png); not needed with --explain");
+  cli.add_flag("--explain", explain,
+    "print the body map chosen for IN (which marker or joint plays each role, and why a role "
+    "is missing) and which rows can be drawn; with OUT, draw it too");
   cli.add_option("--csv", csv, "also write the values (angles, or the derivative) as CSV");
   cli.add_option("--derivative", derivative, "0 the index (default), 1 velocity, 2 acceleration")
     ->check(CLI::Range(0, 2));
   cli.add_option("--mode", mode, "derivative mode: paper (the paper's colour differences, "
                                  "default) or physical (deg/s, deg/s^2)")
     ->check(CLI::IsMember({ "paper", "physical" }));
-  cli.add_option("--rows", rows, "comma-separated rows, e.g. RightHand,LeftHand,Waist");
+  cli.add_option("--rows", rows,
+    "comma-separated rows, as --explain names them, e.g. RightHand,LeftHand,Waist");
   cli.add_option("--plane-normal", plane,
        "x: angle with the reference sensor's yz-plane (default); y: elevation above the "
        "trunk's transverse plane; z: angle with the frontal plane")
@@ -112,7 +145,11 @@ int main(int argc, char** argv)
   cli.add_option("--key-frames", keyFrames, "also write the key frames (Frame,Time,Score) CSV");
   mocap::app::AddReadOptions(cli, options);
   return mocap::app::Run(cli, argc, argv, [&] {
-    if (mocap::app::Extension(output) != "png")
+    if (output.empty() && !explain)
+    {
+      throw mocap::app::UsageError("OUT is required (or give --explain)");
+    }
+    if (!output.empty() && mocap::app::Extension(output) != "png")
     {
       throw mocap::app::UsageError("OUT must be a .png file: " + output);
     }
@@ -140,6 +177,14 @@ int main(int argc, char** argv)
     index->SetBodyMap(map);
     index->SetRows(rows.c_str());
     index->SetPlaneNormal(plane == "x" ? 0 : (plane == "y" ? 1 : 2));
+    if (explain)
+    {
+      std::cout << input << "\n" << index->Explain(loaded.Take);
+      if (output.empty())
+      {
+        return;
+      }
+    }
     mocap::app::ClearVTKError();
     index->Update();
     if (index->GetOutput()->GetNumberOfPoints() == 0)

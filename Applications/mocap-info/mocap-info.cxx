@@ -2,6 +2,7 @@
 #include "MocapApplication.h"
 #include "MocapTakeIO.h"
 #include "MocapTakeArrays.h"
+#include "vtkMocapBodyMap.h"
 #include "vtkMocapTake.h"
 
 #include "vtkAbstractArray.h"
@@ -256,6 +257,10 @@ int main(int argc, char** argv)
   cli.add_option("FILE", path, "the take to describe (.bvh, .h5, ...)")->required();
   cli.add_flag("--json", json, "print one JSON object instead of text");
   mocap::app::AddReadOptions(cli, options);
+  bool explain = false;
+  cli.add_flag("--explain", explain,
+    "also print the body map chosen for the take: which marker or joint plays each role of "
+    "the body model, and why a role is missing");
   return mocap::app::Run(cli, argc, argv, [&] {
     mocap::app::LoadedTake loaded;
     std::string error;
@@ -276,6 +281,11 @@ int main(int argc, char** argv)
     else
     {
       PrintText(summary);
+    }
+    if (explain)
+    {
+      vtkNew<vtkMocapBodyMap> bodyMap; // Filters/Body: the same choice mocap-index makes
+      std::cout << bodyMap->Describe(loaded.Take);
     }
   });
 }

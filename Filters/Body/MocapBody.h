@@ -16,6 +16,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -74,14 +75,26 @@ struct FrameSource
   {
     Identity, ///< the joint's orientation already is the sensor frame (a sensor rig)
     RestPose, ///< the joint's local axes are the world axes in the rest pose (BVH); see docs
-    Given     ///< a fixed rotation `Alignment` (sensor axes in the joint's local frame)
+    Given,    ///< a fixed rotation `Alignment` (sensor axes in the joint's local frame)
+    Calibration ///< the first valid frame is the neutral pose (OpenSense IMUs): the frame there
+                ///< is (x left, y up, z forward), forward = the horizontal part of `Heading`
   };
   Kind Type = None;
   std::string Joint;
   AlignmentKind AlignmentType = Identity;
   Eigen::Quaterniond Alignment = Eigen::Quaterniond::Identity();
+  /// Calibration: the sensor axis that points forward in the neutral pose (OpenSense's
+  /// base_heading_axis; -z for its examples), of the joint `HeadingJoint` ("" = `Joint`).
+  Eigen::Vector3d Heading{ 0.0, 0.0, -1.0 };
+  std::string HeadingJoint;
   AxisFromPoints Primary;
+  /// Points: the second axis; ignored when `SecondaryIsUp`.
   AxisFromPoints Secondary;
+  /// Points: the second axis is the take's up direction (Secondary.Axis names which one), for
+  /// a frame built from two points only (a pelvis from the ASIS or the hips alone). Such a
+  /// frame is level by construction: it gives the limbs a lateral axis but no tilt, so the
+  /// Waist row (the pelvis's forward tilt) is missing for it.
+  bool SecondaryIsUp = false;
 };
 
 /// Where a role gets its position.
@@ -91,7 +104,11 @@ struct PositionSource
   {
     None,         ///< the role is not mapped
     Points,       ///< the centroid of `Names`, plus `Offset` in frame `OffsetFrame`
-    HipRegression ///< Bell, Brand & Pedersen (1989) hip joint centre from the two ASIS markers
+    HipRegression, ///< Bell, Brand & Pedersen (1989) hip joint centre from the two ASIS markers
+    Segment ///< orientation only: the role `ParentRole` + `Length` along the sensor `Names[0]`'s
+            ///< segment axis (the up direction turned by the sensor's rotation since its first
+            ///< valid frame, times `Sign`), + `Offset` in `OffsetFrame`; metres when the take
+            ///< has no length unit
   };
   Kind Type = None;
   /// Points: the joints / markers averaged. HipRegression: {left ASIS, right ASIS}.
@@ -104,6 +121,12 @@ struct PositionSource
   std::string OffsetFrame;
   /// HipRegression: +1 left, -1 right.
   int Side = 0;
+  /// Segment: the role this one hangs from (-1: the origin).
+  int ParentRole = -1;
+  /// Segment: the segment's length in metres (0: none).
+  double Length = 0.0;
+  /// Segment: +1 the segment points up in the neutral pose (the trunk), -1 down (limbs).
+  double Sign = -1.0;
 };
 
 /// Which joints, markers or sensors of a take play each role.
@@ -114,6 +137,13 @@ struct BodyMap
   std::array<FrameSource, FrameRoleCount> Frames; ///< [0] waist, [1] back
   /// Metres per unit of the offsets in this map (1 = offsets in metres).
   double OffsetUnit = 1.0;
+  /// Per role, in words: where the role comes from, or why it is missing (for --explain).
+  std::array<std::string, RoleCount> Notes;
+  /// How each frame (waist, back) is built, or why it is missing.
+  std::array<std::string, FrameRoleCount> FrameNotes;
+  /// The world's up direction the map assumes, or zero for the take's UpAxis (OpenSense IMU
+  /// orientations are in a Z-up world whatever the file says).
+  Eigen::Vector3d Up = Eigen::Vector3d::Zero();
 
   bool HasRole(Role role) const
   {
@@ -134,6 +164,8 @@ struct BodyPose
   std::vector<double> FrameMatrices;
   std::array<bool, RoleCount> HasRole{};
   std::array<bool, FrameRoleCount> HasFrame{};
+  /// The frame is levelled (FrameSource::SecondaryIsUp): it has no tilt of its own.
+  std::array<bool, FrameRoleCount> FrameLevelled{};
 
   const double* Position(vtkIdType f, Role role) const
   {
@@ -161,7 +193,7 @@ struct SensorRigOffsets
   Eigen::Vector3d Foot = Eigen::Vector3d::Zero();
 };
 
-/// Settings of the built-in Plug-in-Gait-style marker map.
+/// Settings of the built-in marker-set maps (every set: Plug-in-Gait, Helen Hayes, ISB, ...).
 struct MarkerSetSettings
 {
   /// Shoulder joint centre below the acromion (SHO) marker, along the thorax's y, in metres.
@@ -171,27 +203,48 @@ struct MarkerSetSettings
   Eigen::Vector3d HipRegression{ 0.36, -0.30, -0.22 };
 };
 
-/// The names of the built-in maps, in the order Auto tries them.
+/// The names of the built-in maps, in the order Auto tries them (ties go to the first).
 MOCAPVTKFILTERSBODY_EXPORT std::vector<std::string> BuiltinMapNames();
 
 /**
- * Build the built-in map `name` ("sensor-rig", "mixamo", "cmu", "biovision", "mocapbank",
- * "plug-in-gait") for a take whose joints are `jointNames`. Names match case-insensitively and
- * ignoring '_', '-', '.', ' '; a "prefix:" namespace (Vicon subjects) is ignored except by
- * "mixamo", which requires "mixamorig:". Returns false and lists in `missing` the roles (and the
- * names tried) that the take lacks.
+ * Build the built-in map `name` ("sensor-rig", "mixamo", "cmu", "biovision", "mocapbank", or a
+ * marker set: "plug-in-gait", "helen-hayes", "cleveland", "cast", "codamotion", "bts",
+ * "qualisys-isb", "opensim-gait2354", "opensim-rajagopal", "opensim-hamner", "motek-hbm",
+ * "visual3d") for a take whose joints are `jointNames`. Names match case-insensitively and
+ * ignoring punctuation and spaces; a "prefix:" namespace (Vicon subjects) is ignored except by
+ * "mixamo", which requires "mixamorig:". The map holds every role the take allows (a partial
+ * body is a valid map); `map.Notes` says for each role where it comes from or why it is
+ * missing. Returns false when the map gives no role at all; `missing` then says why ("" else).
  */
 MOCAPVTKFILTERSBODY_EXPORT bool MakeBuiltinMap(const std::string& name,
   const std::vector<std::string>& jointNames, bool hasOrientation, const SensorRigOffsets& rig,
   const MarkerSetSettings& markers, BodyMap& map, std::string& missing);
 
 /**
- * Try every built-in map in turn and keep the first that maps every role in `required`.
- * On failure `error` names the closest map and what it lacks.
+ * The roles among `required` that `map` cannot give: a Waist or Back role also needs its frame.
+ * The one "which roles are missing" rule of the body model.
+ */
+MOCAPVTKFILTERSBODY_EXPORT std::vector<Role> MissingRoles(
+  const BodyMap& map, const std::vector<Role>& required);
+
+/// "RightHand, LeftFoot" for a list of roles.
+MOCAPVTKFILTERSBODY_EXPORT std::string JoinRoleNames(const std::vector<Role>& roles);
+
+/**
+ * Try every built-in map and keep the one that gives the most roles of `required` (the first
+ * in BuiltinMapNames() order on a tie), even when it lacks some: a partial body is mapped.
+ * Returns false only when no map gives any role of `required`; `error` then names the closest
+ * map and what it lacks, "no body map matches: missing ... (closest built-in map: ...; ...)".
  */
 MOCAPVTKFILTERSBODY_EXPORT bool ChooseBuiltinMap(const std::vector<std::string>& jointNames,
   bool hasOrientation, const std::vector<Role>& required, const SensorRigOffsets& rig,
   const MarkerSetSettings& markers, BodyMap& map, std::string& error);
+
+/**
+ * The map in words, for `--explain`: its name, then one line per role, "Role: <source>" or
+ * "Role: missing (<why>)", and the waist and back frames.
+ */
+MOCAPVTKFILTERSBODY_EXPORT std::string ExplainBodyMap(const BodyMap& map);
 
 /**
  * Parse a user map from JSON text (format in Documentation/MotionIndex.md). `base` is used when
@@ -201,7 +254,12 @@ MOCAPVTKFILTERSBODY_EXPORT bool ParseBodyMapJSON(const std::string& text,
   const std::vector<std::string>& jointNames, bool hasOrientation, BodyMap& map,
   std::string& error);
 
-/// Metres per take length unit ("mm", "cm", "m", "in", "ft"); 1 for "" or an unknown unit.
+/**
+ * Metres per take length unit ("mm", "cm", "m", "in", "ft" and their long names: the one table,
+ * vtkMocapTake::MillimetresPerUnit). 0 for a unit that table does not know and for "" (a take
+ * that does not record its unit, e.g. BVH): EvaluateBodyMap refuses such a take when the map
+ * has offsets (which are in metres), and accepts it when it has none (skeleton maps).
+ */
 MOCAPVTKFILTERSBODY_EXPORT double MetresPerUnit(const std::string& units);
 
 /// The unit vector of a take's UpAxis ("X", "Y", "Z", optionally signed "-Z"); +Y otherwise.
@@ -211,13 +269,45 @@ MOCAPVTKFILTERSBODY_EXPORT Eigen::Vector3d UpVector(const std::string& upAxis);
  * Evaluate `map` on frames [firstFrame, firstFrame + numberOfFrames) (-1: to the end) of the take
  * seen by `view`; pose frame 0 is take frame firstFrame. Role positions and frames, NaN where an
  * input is missing (Valid = 0, NaN coordinates, a degenerate frame). `metresPerUnit` converts
- * the map's offsets to the take's units; `up` is the take's up direction. Returns false and sets
- * `error` when a name of the map is not in the take, or a map entry is inconsistent (e.g. an
- * orientation frame on a take without Orientation).
+ * the map's offsets to the take's units (MetresPerUnit; 0 = unknown, refused when the map has
+ * an offset); `up` is the take's up direction. Returns false and sets `error` when a name of the
+ * map is not in the take, or a map entry is inconsistent (e.g. an orientation frame on a take
+ * without Orientation).
  */
 MOCAPVTKFILTERSBODY_EXPORT bool EvaluateBodyMap(const TakeView& view, const BodyMap& map,
   double metresPerUnit, const Eigen::Vector3d& up, BodyPose& pose, std::string& error,
   vtkIdType firstFrame = 0, vtkIdType numberOfFrames = -1);
+
+/**
+ * The body as a skeleton rooted at the waist: the parent role of `role` (-1 for the Waist).
+ * Back, RightHip, LeftHip -> Waist; Head, RightShoulder, LeftShoulder -> Back; Elbow ->
+ * Shoulder; Hand -> Elbow; Knee -> Hip; Foot -> Knee (the same side).
+ */
+MOCAPVTKFILTERSBODY_EXPORT int RoleParent(Role role);
+
+/**
+ * Which axis of a segment sensor lies along the bone from the role's parent to the role, in the
+ * sensor-rig convention (Documentation/SensorTable.md, "Sensor frames"): the elbow and hand
+ * sensors' x (T-pose reference): +x on the left arm, -x on the right arm (x points to the
+ * subject's left); the knee and foot sensors' -y (standing reference: the bone points down);
+ * the back and head sensors' +y. Returns false for roles without a sensor of their own
+ * (Waist, shoulders and hips, which are derived). `axis` 0, 1, 2 = x, y, z; `sign` +-1.
+ */
+MOCAPVTKFILTERSBODY_EXPORT bool BoneAxis(Role role, int& axis, int& sign);
+
+/**
+ * The body as a take (vtkMocapBodyJoints' kernel): `map` evaluated on every frame of `view`,
+ * written as a take of RoleCount joints in role order. `positions` (F*RoleCount*3, frame-major)
+ * get the role positions, NaN where missing; `orientations` (F*RoleCount*4, w x y z, may be
+ * null) the Waist and Back sensor frames and, for a role that is one joint of an oriented take,
+ * that joint's orientation; NaN where no orientation is known; `valid` (F*RoleCount) 0 where the
+ * position is missing, 1 where it copies a measured sample as it is, 2 where it is computed
+ * (a centroid, an offset, a regression). `map` must have had its rest-pose alignments resolved
+ * (ResolveRestPoseAlignments). Returns false and sets `error` as EvaluateBodyMap does.
+ */
+MOCAPVTKFILTERSBODY_EXPORT bool BodyJoints(const TakeView& view, const BodyMap& map,
+  double metresPerUnit, const Eigen::Vector3d& up, double* positions, double* orientations,
+  std::uint8_t* valid, std::string& error);
 
 /**
  * Replace every rest-pose alignment of `map` by the fixed rotation it gives on this take

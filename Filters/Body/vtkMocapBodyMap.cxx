@@ -15,6 +15,20 @@ vtkStandardNewMacro(vtkMocapBodyMap);
 vtkMocapBodyMap::vtkMocapBodyMap()
 {
   this->SetBuiltinName("auto");
+  // The defaults live in one place, the kernel's settings structs.
+  const mocap::body::SensorRigOffsets rig;
+  const mocap::body::MarkerSetSettings markers;
+  for (int i = 0; i < 3; ++i)
+  {
+    this->ShoulderOffset[i] = rig.Shoulder[i];
+    this->HipOffset[i] = rig.Hip[i];
+    this->HandOffset[i] = rig.Hand[i];
+    this->ElbowOffset[i] = rig.Elbow[i];
+    this->KneeOffset[i] = rig.Knee[i];
+    this->FootOffset[i] = rig.Foot[i];
+    this->HipRegression[i] = markers.HipRegression[i];
+  }
+  this->ShoulderMarkerOffset = markers.ShoulderOffset;
 }
 
 vtkMocapBodyMap::~vtkMocapBodyMap()
@@ -105,6 +119,13 @@ bool vtkMocapBodyMap::Resolve(vtkPolyData* take, const std::vector<mocap::body::
   {
     return false;
   }
+  return this->Resolve(view, required, map, error);
+}
+
+bool vtkMocapBodyMap::Resolve(const mocap::TakeView& view,
+  const std::vector<mocap::body::Role>& required, mocap::body::BodyMap& map, std::string& error)
+{
+  using namespace mocap::body;
   const auto& names = view.JointNames();
   SensorRigOffsets rig;
   rig.Shoulder = Eigen::Vector3d(this->ShoulderOffset);
@@ -124,18 +145,9 @@ bool vtkMocapBodyMap::Resolve(vtkPolyData* take, const std::vector<mocap::body::
       error = "body map " + this->JSONSource + ": " + error;
       return false;
     }
-    std::string lacked;
-    for (Role r : required)
+    if (MissingRoles(map, required).size() == required.size() && !required.empty())
     {
-      const int k = r == Role::Waist ? 0 : (r == Role::Back ? 1 : -1);
-      if (!map.HasRole(r) || (k >= 0 && map.Frames[k].Type == FrameSource::None))
-      {
-        lacked += (lacked.empty() ? "" : ", ") + std::string(RoleName(r));
-      }
-    }
-    if (!lacked.empty())
-    {
-      error = "body map " + this->JSONSource + " does not map " + lacked;
+      error = "body map " + this->JSONSource + " does not map any of " + JoinRoleNames(required);
       return false;
     }
     return true;
@@ -145,21 +157,17 @@ bool vtkMocapBodyMap::Resolve(vtkPolyData* take, const std::vector<mocap::body::
   {
     return ChooseBuiltinMap(names, view.HasOrientation(), required, rig, markers, map, error);
   }
-  std::string missing;
-  MakeBuiltinMap(builtin, names, view.HasOrientation(), rig, markers, map, missing);
-  std::string lacked;
-  for (Role r : required)
+  std::string why;
+  if (!MakeBuiltinMap(builtin, names, view.HasOrientation(), rig, markers, map, why) &&
+    map.Name.empty())
   {
-    const int k = r == Role::Waist ? 0 : (r == Role::Back ? 1 : -1);
-    if (!map.HasRole(r) || (k >= 0 && map.Frames[k].Type == FrameSource::None))
-    {
-      lacked += (lacked.empty() ? "" : ", ") + std::string(RoleName(r));
-    }
+    error = why;
+    return false;
   }
-  if (!lacked.empty())
+  if (MissingRoles(map, required).size() == required.size() && !required.empty())
   {
-    error = "the built-in body map " + builtin + " does not fit the take: missing " + lacked +
-      (missing.empty() ? "" : " (" + missing + ")");
+    error = "the built-in body map " + builtin + " does not fit the take: missing " +
+      JoinRoleNames(required) + (why.empty() ? "" : " (" + why + ")");
     return false;
   }
   return true;
@@ -168,58 +176,16 @@ bool vtkMocapBodyMap::Resolve(vtkPolyData* take, const std::vector<mocap::body::
 std::string vtkMocapBodyMap::Describe(vtkPolyData* take)
 {
   using namespace mocap::body;
-  std::vector<Role> required;
+  std::vector<Role> all;
   for (int r = 0; r < RoleCount; ++r)
   {
-    if (static_cast<Role>(r) != Role::Head)
-    {
-      required.push_back(static_cast<Role>(r));
-    }
+    all.push_back(static_cast<Role>(r));
   }
   BodyMap map;
   std::string error;
-  if (!this->Resolve(take, required, map, error))
+  if (!this->Resolve(take, all, map, error))
   {
-    return error;
+    return error + "\n";
   }
-  std::ostringstream os;
-  os << "body map: " << map.Name << "\n";
-  for (int r = 0; r < RoleCount; ++r)
-  {
-    const PositionSource& p = map.Positions[r];
-    os << RoleName(static_cast<Role>(r)) << ": ";
-    if (p.Type == PositionSource::None)
-    {
-      os << "(not mapped)";
-    }
-    else
-    {
-      if (p.Type == PositionSource::HipRegression)
-      {
-        os << "Bell et al. 1989 from ";
-      }
-      for (std::size_t i = 0; i < p.Names.size(); ++i)
-      {
-        os << (i ? "+" : "") << p.Names[i];
-      }
-      if (p.Type == PositionSource::Points && !p.OffsetFrame.empty() && !p.Offset.isZero())
-      {
-        os << " + (" << p.Offset.x() << ", " << p.Offset.y() << ", " << p.Offset.z() << ") m in "
-           << p.OffsetFrame;
-      }
-    }
-    if (r < FrameRoleCount)
-    {
-      const FrameSource& f = map.Frames[r];
-      os << "; frame: "
-         << (f.Type == FrameSource::None ? "(none)"
-               : f.Type == FrameSource::Points
-               ? "from markers"
-               : (f.AlignmentType == FrameSource::RestPose ? "orientation of " + f.Joint +
-                      " aligned by the rest pose"
-                                                         : "orientation of " + f.Joint));
-    }
-    os << "\n";
-  }
-  return os.str();
+  return ExplainBodyMap(map);
 }

@@ -10,8 +10,11 @@
  * mocap::body::BodyMap for that take, or an error that names the roles the take lacks.
  *
  * Settings:
- * - BuiltinName (default "auto"): "auto" picks the first built-in map that fits the take's joint
- *   names (sensor-rig, mixamo, cmu, biovision, mocapbank, plug-in-gait); or one of those names.
+ * - BuiltinName (default "auto"): "auto" picks the built-in map that gives the most roles from
+ *   the take's joint names (sensor-rig, the BVH dialects mixamo, cmu, biovision, mocapbank, and
+ *   the marker sets plug-in-gait, helen-hayes, cleveland, cast, codamotion, bts, qualisys-isb,
+ *   opensim-gait2354, opensim-rajagopal, opensim-hamner, motek-hbm, visual3d: see
+ *   Documentation/BodyModel.md); or one of those names.
  * - A user map: ReadJSONFile(path) or SetJSON(text) (the format is in MotionIndex.md); it wins
  *   over BuiltinName. ClearJSON() forgets it.
  * - Sensor-rig offsets in metres, for the left side, mirrored for the right:
@@ -37,6 +40,12 @@
 #endif
 
 class vtkPolyData;
+#ifndef __VTK_WRAP__
+namespace mocap
+{
+class TakeView;
+}
+#endif
 
 class MOCAPVTKFILTERSBODY_EXPORT vtkMocapBodyMap : public vtkObject
 {
@@ -85,16 +94,23 @@ public:
   ///@}
 
   /**
-   * Describe the map chosen for `take`, one "Role: source" per line, or the reason none fits.
+   * Describe the map chosen for `take` (mocap::body::ExplainBodyMap): its name, then one line
+   * per role, where it comes from or why it is missing; or the reason no map fits.
    */
   std::string Describe(vtkPolyData* take);
 
 #ifndef __VTK_WRAP__
   /**
-   * The map for `take` that maps every role in `required`. On failure returns false and sets
-   * `error`, e.g. "no body map matches: missing RightHand, LeftHand (closest built-in map: ...)".
+   * The map for `take`: a user map when one is set, else the built-in map BuiltinName, or for
+   * "auto" the built-in map that gives the most roles of `required`. A map may lack some of
+   * `required` (a partial body: mocap::body::MissingRoles says which); it fails (false, and
+   * `error`, e.g. "no body map matches: missing RightHand, ... (closest built-in map: ...)")
+   * only when it gives none of them.
    */
   bool Resolve(vtkPolyData* take, const std::vector<mocap::body::Role>& required,
+    mocap::body::BodyMap& map, std::string& error);
+  /// The same, on a take already bound to a view (the take is not validated again).
+  bool Resolve(const mocap::TakeView& view, const std::vector<mocap::body::Role>& required,
     mocap::body::BodyMap& map, std::string& error);
 #endif
 
@@ -105,14 +121,16 @@ protected:
   char* BuiltinName = nullptr;
   std::string JSONText;
   std::string JSONSource;
-  double ShoulderOffset[3] = { 0.17, 0.05, 0.06 };
-  double HipOffset[3] = { 0.09, -0.08, 0.10 };
-  double HandOffset[3] = { 0.0, 0.0, 0.0 };
-  double ElbowOffset[3] = { 0.0, 0.0, 0.0 };
-  double KneeOffset[3] = { 0.0, 0.0, 0.0 };
-  double FootOffset[3] = { 0.0, 0.0, 0.0 };
-  double ShoulderMarkerOffset = 0.05;
-  double HipRegression[3] = { 0.36, -0.30, -0.22 };
+  // Set in the constructor from mocap::body::SensorRigOffsets and MarkerSetSettings, the one
+  // place the defaults are written.
+  double ShoulderOffset[3];
+  double HipOffset[3];
+  double HandOffset[3];
+  double ElbowOffset[3];
+  double KneeOffset[3];
+  double FootOffset[3];
+  double ShoulderMarkerOffset;
+  double HipRegression[3];
 
 private:
   vtkMocapBodyMap(const vtkMocapBodyMap&) = delete;

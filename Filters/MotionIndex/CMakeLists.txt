@@ -5,8 +5,13 @@ set(classes
   vtkMocapMotionIndex)
 
 set(nowrap_classes
+  MocapIndexView
   MocapMotionIndexKernels)
+
+set(headers
+  MocapIndexArrays.h)
 
 vtk_module_add_module(MocapVTK::FiltersMotionIndex
   CLASSES ${classes}
-  NOWRAP_CLASSES ${nowrap_classes})
+  NOWRAP_CLASSES ${nowrap_classes}
+  HEADERS ${headers})

@@ -64,14 +64,20 @@ const char* FeatureName(Feature f)
 
 bool FeatureFromName(const std::string& name, Feature& f)
 {
-  auto lower = [](std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(),
-      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return s;
+  auto key = [](const std::string& s) {
+    std::string out;
+    for (unsigned char c : s)
+    {
+      if (std::isalnum(c))
+      {
+        out.push_back(static_cast<char>(std::tolower(c)));
+      }
+    }
+    return out;
   };
   for (int i = 0; i < FeatureCount; ++i)
   {
-    if (lower(FeatureNames[i]) == lower(name))
+    if (key(FeatureNames[i]) == key(name))
     {
       f = static_cast<Feature>(i);
       return true;
@@ -114,6 +120,26 @@ std::vector<body::Role> RequiredRoles(const std::vector<Feature>& features)
   return roles;
 }
 
+bool RowIsComputable(const body::BodyMap& map, Feature f, std::string& why)
+{
+  why.clear();
+  const auto missing = body::MissingRoles(map, RequiredRoles({ f }));
+  for (body::Role r : missing)
+  {
+    const int k = r == body::Role::Waist ? 0 : (r == body::Role::Back ? 1 : -1);
+    const std::string& note = (map.HasRole(r) && k >= 0) ? map.FrameNotes[k]
+                                                         : map.Notes[static_cast<int>(r)];
+    why += (why.empty() ? "" : "; ") + std::string(body::RoleName(r)) +
+      (k >= 0 && map.HasRole(r) ? " frame" : "") + ": " + (note.empty() ? "missing" : note);
+  }
+  if (missing.empty() && f == Feature::Waist && map.Frames[0].Type == body::FrameSource::Points &&
+    map.Frames[0].SecondaryIsUp)
+  {
+    why = "Waist frame: " + map.FrameNotes[0];
+  }
+  return why.empty();
+}
+
 void FeatureAngles(const body::BodyPose& pose, const std::vector<Feature>& features,
   int planeNormalAxis, const double up[3], double* angles, long long rowStride)
 {
@@ -126,6 +152,11 @@ void FeatureAngles(const body::BodyPose& pose, const std::vector<Feature>& featu
     const Feature feature = features[r];
     if (feature == Feature::Waist)
     {
+      if (pose.FrameLevelled[0])
+      {
+        std::fill(row, row + frames, NaN);
+        continue;
+      }
       for (long long f = 0; f < frames; ++f)
       {
         const double* m = pose.Frame(f, 0) + 6; // column z

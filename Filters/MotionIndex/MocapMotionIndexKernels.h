@@ -38,6 +38,7 @@ constexpr int FeatureCount = 9;
 constexpr std::uint8_t MissingGrey = 128;
 
 MOCAPVTKFILTERSMOTIONINDEX_EXPORT const char* FeatureName(Feature f);
+/// The feature called `name`, ignoring case, spaces and punctuation ("right_hand", "RightHand").
 MOCAPVTKFILTERSMOTIONINDEX_EXPORT bool FeatureFromName(const std::string& name, Feature& f);
 /// The nine features in the paper's order.
 MOCAPVTKFILTERSMOTIONINDEX_EXPORT std::vector<Feature> AllFeatures();
@@ -46,10 +47,20 @@ MOCAPVTKFILTERSMOTIONINDEX_EXPORT std::vector<body::Role> RequiredRoles(
   const std::vector<Feature>& features);
 
 /**
+ * Whether `map` gives feature `f`: every role it needs, with the frame it is measured in; the
+ * Waist row also needs a pelvis frame that is not levelled (a frame from two points and the up
+ * direction has no tilt). Otherwise false and `why` says what is missing, e.g. "RightShoulder:
+ * missing (no shoulder marker: tried rsho|...)".
+ */
+MOCAPVTKFILTERSMOTIONINDEX_EXPORT bool RowIsComputable(
+  const body::BodyMap& map, Feature f, std::string& why);
+
+/**
  * Feature angles in degrees, R x F, NaN where an input is missing. For a limb feature,
  * theta = asin(v.n / |v|) with v from the shoulder (arms) or hip joint (legs) to the hand,
  * elbow, knee or foot, and n the `planeNormalAxis` (0 = x, 1 = y, 2 = z) of the back (arms) or
- * waist (legs) frame. Waist: theta = asin(z.up), z the waist frame's forward axis.
+ * waist (legs) frame. Waist: theta = asin(z.up), z the waist frame's forward axis; NaN when the
+ * pose's waist frame is levelled (BodyPose::FrameLevelled: its tilt is not measured).
  */
 MOCAPVTKFILTERSMOTIONINDEX_EXPORT void FeatureAngles(const body::BodyPose& pose,
                                                      const std::vector<Feature>& features,

@@ -1,5 +1,7 @@
 #include "vtkMocapIndexDerivative.h"
 
+#include "MocapIndexView.h"
+
 #include "MocapMotionIndexKernels.h"
 #include "MocapSampleArrays.h"
 #include "vtkMocapTake.h"
@@ -21,6 +23,8 @@
 
 vtkStandardNewMacro(vtkMocapIndexDerivative);
 
+namespace A = mocap::index::arrays;
+
 void vtkMocapIndexDerivative::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -32,8 +36,7 @@ void vtkMocapIndexDerivative::PrintSelf(ostream& os, vtkIndent indent)
 
 int vtkMocapIndexDerivative::HalfWidthFor(double frameRate) const
 {
-  const double m = std::round(this->SmoothingWindow * frameRate / 2.0);
-  return m < 1.0 ? 1 : (m > 10000.0 ? 10000 : static_cast<int>(m));
+  return mocap::index::SavitzkyGolayHalfWidth(this->SmoothingWindow, frameRate);
 }
 
 int vtkMocapIndexDerivative::RequestData(
@@ -47,34 +50,23 @@ int vtkMocapIndexDerivative::RequestData(
     return 0;
   }
   output->Initialize();
-  int dims[3];
-  input->GetDimensions(dims);
-  vtkFieldData* ifd = input->GetFieldData();
-  const std::string valueName = vtkMocapTake::GetFieldString(ifd, "ValueArray");
-  auto* colour =
-    vtkUnsignedCharArray::SafeDownCast(input->GetPointData()->GetAbstractArray("Colour"));
-  auto* values = valueName.empty()
-    ? nullptr
-    : vtkDoubleArray::SafeDownCast(input->GetPointData()->GetAbstractArray(valueName.c_str()));
-  auto* angle = vtkDoubleArray::SafeDownCast(input->GetPointData()->GetAbstractArray("Angle"));
-  const vtkIdType n = input->GetNumberOfPoints();
-  if (!colour || colour->GetNumberOfComponents() != 3 || !values || dims[2] != 1 ||
-    colour->GetNumberOfTuples() != n || values->GetNumberOfTuples() != n)
+  mocap::index::IndexView index;
+  std::string error;
+  if (!index.Bind(input, error))
   {
-    vtkErrorMacro("input is not a motion index: it needs a 3-component unsigned char `Colour`, "
-                  "the double array named by field data `ValueArray`, and F x R x 1 points");
+    vtkErrorMacro(<< error);
     return 0;
   }
-  const long long frames = dims[0];
-  const int rows = dims[1];
-  const int order = static_cast<int>(vtkMocapTake::GetFieldDouble(ifd, "DerivativeOrder", 0.0));
-  double spacing[3];
-  input->GetSpacing(spacing);
-  const double rate = vtkMocapTake::GetFieldDouble(ifd, "FrameRate", 1.0 / spacing[0]);
+  const long long frames = index.Frames();
+  const int rows = index.Rows();
+  const vtkIdType n = input->GetNumberOfPoints();
+  const int order = index.DerivativeOrder();
+  const double rate = index.FrameRate();
+  vtkFieldData* ifd = input->GetFieldData();
 
   output->CopyStructure(input);
   vtkNew<vtkUnsignedCharArray> outColour;
-  outColour->SetName("Colour");
+  outColour->SetName(A::Colour);
   vtkNew<vtkDoubleArray> outValue;
   try
   {
@@ -92,13 +84,13 @@ int vtkMocapIndexDerivative::RequestData(
 
   if (this->Mode == PaperColour)
   {
-    outName = "D";
-    mocap::index::PaperDerivative(colour->GetPointer(0), values->GetPointer(0), frames, rows,
+    outName = mocap::index::arrays::D;
+    mocap::index::PaperDerivative(index.Colours(), index.Values(), frames, rows,
       outValue->GetPointer(0), outColour->GetPointer(0));
   }
   else
   {
-    if (!angle || angle->GetNumberOfTuples() != n)
+    if (!index.Angles())
     {
       vtkErrorMacro("Physical mode differentiates the `Angle` array, which the input lacks");
       return 0;
@@ -109,14 +101,15 @@ int vtkMocapIndexDerivative::RequestData(
         << order << "); Physical mode gives velocity and acceleration only");
       return 0;
     }
-    if (!(rate > 0.0) || !std::isfinite(rate))
+    if (!(rate > 0.0))
     {
       vtkErrorMacro("the input has no positive frame rate (field FrameRate or x spacing)");
       return 0;
     }
     const int derivative = order + 1;
-    outName = derivative == 1 ? "AngularVelocity" : "AngularAcceleration";
-    mocap::index::SavitzkyGolayDerivative(angle->GetPointer(0), frames, rows, rate, derivative,
+    outName = derivative == 1 ? mocap::index::arrays::AngularVelocity
+                              : mocap::index::arrays::AngularAcceleration;
+    mocap::index::SavitzkyGolayDerivative(index.Angles(), frames, rows, rate, derivative,
       this->HalfWidthFor(rate), outValue->GetPointer(0));
     mocap::index::ScaledColours(outValue->GetPointer(0), static_cast<std::size_t>(n),
       derivative == 1 ? this->VelocityScale : this->AccelerationScale, outColour->GetPointer(0));
@@ -124,23 +117,26 @@ int vtkMocapIndexDerivative::RequestData(
   this->UpdateProgress(0.9);
   outValue->SetName(outName.c_str());
   output->GetPointData()->AddArray(outValue);
-  if (angle && outName != "Angle")
+  if (vtkAbstractArray* angle = input->GetPointData()->GetAbstractArray(A::Angle))
   {
-    output->GetPointData()->AddArray(angle);
+    if (index.Angles())
+    {
+      output->GetPointData()->AddArray(angle);
+    }
   }
   output->GetPointData()->SetScalars(outColour);
 
   vtkFieldData* fd = output->GetFieldData();
   fd->PassData(ifd);
-  vtkMocapTake::SetFieldString(fd, "ValueArray", outName);
+  vtkMocapTake::SetFieldString(fd, A::ValueArray, outName);
   vtkMocapTake::SetFieldString(
-    fd, "DerivativeMode", this->Mode == PaperColour ? "PaperColour" : "Physical");
-  vtkMocapTake::SetFieldDouble(fd, "DerivativeOrder", order + 1.0);
+    fd, A::DerivativeMode, this->Mode == PaperColour ? "PaperColour" : "Physical");
+  vtkMocapTake::SetFieldDouble(fd, A::DerivativeOrder, order + 1.0);
   if (this->Mode == Physical)
   {
-    vtkMocapTake::SetFieldDouble(fd, "ColourScale",
-      order == 0 ? this->VelocityScale : this->AccelerationScale);
-    vtkMocapTake::SetFieldDouble(fd, "SmoothingHalfWidth", this->HalfWidthFor(rate));
+    vtkMocapTake::SetFieldDouble(
+      fd, A::ColourScale, order == 0 ? this->VelocityScale : this->AccelerationScale);
+    vtkMocapTake::SetFieldDouble(fd, A::SmoothingHalfWidth, this->HalfWidthFor(rate));
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -1,5 +1,7 @@
 #include "vtkMocapIndexStrip.h"
 
+#include "MocapIndexView.h"
+
 #include "MocapMotionIndexKernels.h"
 #include "MocapSampleArrays.h"
 #include "vtkMocapTake.h"
@@ -15,7 +17,9 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cstring>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkMocapIndexStrip);
@@ -34,6 +38,7 @@ void vtkMocapIndexStrip::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RowHeight: " << this->RowHeight << "\n";
   os << indent << "TargetWidth: " << this->TargetWidth << (this->TargetWidth ? "" : " (none)")
      << "\n";
+  os << indent << "EventTicks: " << (this->EventTicks ? "on" : "off") << "\n";
 }
 
 int vtkMocapIndexStrip::RequestInformation(
@@ -84,36 +89,26 @@ int vtkMocapIndexStrip::RequestData(
     return 0;
   }
   output->Initialize();
-  int dims[3];
-  input->GetDimensions(dims);
-  auto* colour =
-    vtkUnsignedCharArray::SafeDownCast(input->GetPointData()->GetAbstractArray("Colour"));
-  const std::string valueName =
-    vtkMocapTake::GetFieldString(input->GetFieldData(), "ValueArray");
-  auto* values = valueName.empty()
-    ? nullptr
-    : vtkDoubleArray::SafeDownCast(input->GetPointData()->GetAbstractArray(valueName.c_str()));
-  const vtkIdType n = input->GetNumberOfPoints();
-  if (!colour || colour->GetNumberOfComponents() != 3 || !values || dims[2] != 1 || n < 1 ||
-    colour->GetNumberOfTuples() != n || values->GetNumberOfTuples() != n)
+  mocap::index::IndexView index;
+  std::string error;
+  if (!index.Bind(input, error))
   {
-    vtkErrorMacro("input is not a motion index: it needs a 3-component unsigned char `Colour`, "
-                  "the double array named by field data `ValueArray`, and F x R x 1 points");
+    vtkErrorMacro(<< error);
     return 0;
   }
-  const long long frames = dims[0];
-  const int rows = dims[1];
+  const long long frames = index.Frames();
+  const int rows = index.Rows();
   const long long w = Columns(frames, this->TargetWidth);
   const int h = this->RowHeight;
 
   std::vector<std::uint8_t> binned;
-  const std::uint8_t* rgb = colour->GetPointer(0);
+  const std::uint8_t* rgb = index.Colours();
   if (w != frames)
   {
     binned.resize(static_cast<std::size_t>(w) * rows * 3);
     std::vector<double> binnedValues(static_cast<std::size_t>(w) * rows);
     mocap::index::BinLargestMagnitude(
-      values->GetPointer(0), rgb, frames, rows, w, binnedValues.data(), binned.data());
+      index.Values(), rgb, frames, rows, w, binnedValues.data(), binned.data());
     rgb = binned.data();
   }
   this->UpdateProgress(0.5);
@@ -122,7 +117,7 @@ int vtkMocapIndexStrip::RequestData(
   output->SetSpacing(1.0, 1.0, 1.0);
   output->SetOrigin(0.0, 0.0, 0.0);
   vtkNew<vtkUnsignedCharArray> pixels;
-  pixels->SetName("Colour");
+  pixels->SetName(mocap::index::arrays::Colour);
   pixels->SetNumberOfComponents(3);
   pixels->SetNumberOfTuples(w * rows * h);
   std::uint8_t* out = pixels->GetPointer(0);
@@ -136,14 +131,39 @@ int vtkMocapIndexStrip::RequestData(
       std::memcpy(out + 3 * y * w, src, static_cast<std::size_t>(3 * w));
     }
   }
+  if (this->EventTicks)
+  {
+    // A thin black tick at each event's column, over the top quarter of each row band: on the
+    // rows of the event's side when its context is Left or Right, else on every row.
+    const auto& names = index.RowNames();
+    const int tick = std::max(1, h / 4);
+    for (const auto& e : index.Events())
+    {
+      const long long c = std::min(w - 1, e.Frame * w / std::max(1LL, frames));
+      for (int r = 0; r < rows; ++r)
+      {
+        const std::string& name = names[r];
+        if ((e.Context == "Left" || e.Context == "Right") && name.rfind(e.Context, 0) != 0)
+        {
+          continue;
+        }
+        for (int k = 0; k < tick; ++k)
+        {
+          const long long y = static_cast<long long>(rows - r) * h - 1 - k; // top of the band
+          std::uint8_t* p = out + 3 * (y * w + c);
+          p[0] = p[1] = p[2] = 0;
+        }
+      }
+    }
+  }
   output->GetPointData()->SetScalars(pixels);
   vtkFieldData* fd = output->GetFieldData();
-  if (auto* names = input->GetFieldData()->GetAbstractArray("RowNames"))
+  if (auto* names = input->GetFieldData()->GetAbstractArray(mocap::index::arrays::RowNames))
   {
     fd->AddArray(names);
   }
-  vtkMocapTake::SetFieldDouble(
-    fd, "FramesPerColumn", static_cast<double>(frames) / static_cast<double>(w));
+  vtkMocapTake::SetFieldDouble(fd, mocap::index::arrays::FramesPerColumn,
+    static_cast<double>(frames) / static_cast<double>(w));
   this->UpdateProgress(1.0);
   return 1;
 }

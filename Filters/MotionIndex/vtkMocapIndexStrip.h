@@ -12,9 +12,15 @@
  * The first row (RightHand by default) is at the top of the picture, as in the paper, i.e. at
  * the largest y. No OpenGL is involved. Field data `RowNames` and `FramesPerColumn` (F / W).
  *
+ * Events: when the index carries the take's events (field data EventTimes, EventLabels,
+ * EventContexts, e.g. a C3D's foot strikes and foot offs), each is a thin black tick, one pixel
+ * column at its frame over the top quarter of each row band (at least one pixel), on the rows
+ * of its side when its context is Left or Right, else on every row.
+ *
  * Settings:
  * - RowHeight (pixels, default 8).
  * - TargetWidth (pixels, default 0 = no binning: one pixel per frame).
+ * - EventTicks (default on): draw the events' ticks.
  */
 #ifndef vtkMocapIndexStrip_h
 #define vtkMocapIndexStrip_h
@@ -34,6 +40,9 @@ public:
   vtkGetMacro(RowHeight, int);
   vtkSetClampMacro(TargetWidth, int, 0, 1 << 24);
   vtkGetMacro(TargetWidth, int);
+  vtkSetMacro(EventTicks, vtkTypeBool);
+  vtkGetMacro(EventTicks, vtkTypeBool);
+  vtkBooleanMacro(EventTicks, vtkTypeBool);
   ///@}
 
 protected:
@@ -46,6 +55,7 @@ protected:
 
   int RowHeight = 8;
   int TargetWidth = 0;
+  vtkTypeBool EventTicks = 1;
 
 private:
   vtkMocapIndexStrip(const vtkMocapIndexStrip&) = delete;

@@ -1,5 +1,7 @@
 #include "vtkMocapKeyFrames.h"
 
+#include "MocapIndexView.h"
+
 #include "MocapMotionIndexKernels.h"
 #include "vtkMocapTake.h"
 
@@ -48,29 +50,22 @@ int vtkMocapKeyFrames::RequestData(
     vtkErrorMacro("vtkMocapKeyFrames needs a motion index (vtkImageData) on its input");
     return 0;
   }
-  auto* angle = vtkDoubleArray::SafeDownCast(input->GetPointData()->GetAbstractArray("Angle"));
-  int dims[3];
-  input->GetDimensions(dims);
-  if (!angle || dims[2] != 1 || angle->GetNumberOfTuples() != input->GetNumberOfPoints() ||
-    input->GetNumberOfPoints() < 1)
+  mocap::index::IndexView index;
+  std::string error;
+  if (!index.Bind(input, error, mocap::index::IndexView::AnglesOnly))
   {
-    vtkErrorMacro("input is not a motion index: it needs a double `Angle` on F x R x 1 points");
+    vtkErrorMacro(<< error);
     return 0;
   }
-  double spacing[3], origin[3];
-  input->GetSpacing(spacing);
-  input->GetOrigin(origin);
-  const double rate =
-    vtkMocapTake::GetFieldDouble(input->GetFieldData(), "FrameRate", 1.0 / spacing[0]);
-  if (!(rate > 0.0) || !std::isfinite(rate))
+  const double rate = index.FrameRate();
+  if (!(rate > 0.0))
   {
     vtkErrorMacro("the index has no positive frame rate (field FrameRate or x spacing)");
     return 0;
   }
-  const double m = std::round(this->SmoothingWindow * rate / 2.0);
-  const int halfWidth = m < 1.0 ? 1 : static_cast<int>(std::min(m, 10000.0));
+  const int halfWidth = mocap::index::SavitzkyGolayHalfWidth(this->SmoothingWindow, rate);
   const auto spacingFrames = static_cast<long long>(std::ceil(this->MinimumSpacing * rate));
-  const auto keys = mocap::index::KeyFrames(angle->GetPointer(0), dims[0], dims[1], rate,
+  const auto keys = mocap::index::KeyFrames(index.Angles(), index.Frames(), index.Rows(), rate,
     halfWidth, spacingFrames, this->Threshold, this->MaximumNumberOfKeyFrames, nullptr);
 
   vtkNew<vtkIdTypeArray> frame;
@@ -82,7 +77,7 @@ int vtkMocapKeyFrames::RequestData(
   for (const auto& k : keys)
   {
     frame->InsertNextValue(static_cast<vtkIdType>(k.Frame));
-    time->InsertNextValue(origin[0] + static_cast<double>(k.Frame) / rate);
+    time->InsertNextValue(index.FrameTime(k.Frame));
     score->InsertNextValue(k.Score);
   }
   output->Initialize();

@@ -1,6 +1,7 @@
 #include "vtkMocapMotionIndex.h"
 
 #include "MocapBody.h"
+#include "MocapIndexArrays.h"
 #include "MocapMotionIndexKernels.h"
 #include "MocapSampleArrays.h"
 #include "MocapTakeView.h"
@@ -27,6 +28,8 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkMocapMotionIndex);
+
+namespace A = mocap::index::arrays;
 
 namespace
 {
@@ -121,6 +124,42 @@ void vtkMocapMotionIndex::PrintSelf(ostream& os, vtkIndent indent)
   }
 }
 
+std::string vtkMocapMotionIndex::Explain(vtkPolyData* take)
+{
+  std::vector<mocap::index::Feature> rows;
+  std::string error;
+  if (!ParseRows(this->Rows, rows, error))
+  {
+    return error + "\n";
+  }
+  mocap::TakeView view;
+  if (!view.Bind(take, error))
+  {
+    return "input is not a take: " + error + "\n";
+  }
+  vtkSmartPointer<vtkMocapBodyMap> bodyMap = this->BodyMap;
+  if (!bodyMap)
+  {
+    bodyMap = vtkSmartPointer<vtkMocapBodyMap>::New();
+  }
+  mocap::body::BodyMap map;
+  const Eigen::Vector3d up = mocap::body::UpVector(vtkMocapTake::GetUpAxis(take));
+  if (!bodyMap->Resolve(view, mocap::index::RequiredRoles(rows), map, error) ||
+    !mocap::body::ResolveRestPoseAlignments(view, map, up, error))
+  {
+    return error + "\n";
+  }
+  std::ostringstream os;
+  os << mocap::body::ExplainBodyMap(map) << "rows:\n";
+  for (auto row : rows)
+  {
+    std::string why;
+    os << "  " << mocap::index::FeatureName(row) << ": "
+       << (mocap::index::RowIsComputable(map, row, why) ? "ok" : "missing (" + why + ")") << "\n";
+  }
+  return os.str();
+}
+
 int vtkMocapMotionIndex::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
@@ -131,25 +170,35 @@ int vtkMocapMotionIndex::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  // The image's extent is the take's frame count, which is known only once the take exists:
-  // bring the producer up to date first (whole-take filters run once; this costs nothing more).
-  if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
-  {
-    producer->Update(this->GetInputConnection(0, 0)->GetIndex());
-  }
-  vtkPolyData* take = vtkPolyData::GetData(inputVector[0], 0);
-  std::vector<mocap::index::Feature> rows;
+  // The rows are parsed here, once per change of Rows; RequestData uses them.
   std::string error;
-  if (!ParseRows(this->Rows, rows, error))
+  std::vector<mocap::index::Feature> parsed;
+  this->ParsedRows.clear();
+  if (!ParseRows(this->Rows, parsed, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  const vtkIdType frames = take ? vtkMocapTake::GetNumberOfFrames(take) : 0;
-  const double rate = take ? vtkMocapTake::GetFrameRate(take) : 0.0;
-  const double start = take ? vtkMocapTake::GetStartTime(take) : 0.0;
-  const int extent[6] = { 0, static_cast<int>(frames) - 1, 0, static_cast<int>(rows.size()) - 1,
-    0, 0 };
+  for (auto f : parsed)
+  {
+    this->ParsedRows.push_back(static_cast<int>(f));
+  }
+  vtkIdType frames = 0;
+  double rate = 0.0, start = 0.0;
+  if (!this->TakeShape(inputVector[0]->GetInformationObject(0), frames, rate, start))
+  {
+    // The producer publishes no shape: the data must exist to know the image's extent.
+    if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
+    {
+      producer->Update(this->GetInputConnection(0, 0)->GetIndex());
+    }
+    vtkPolyData* take = vtkPolyData::GetData(inputVector[0], 0);
+    frames = take ? vtkMocapTake::GetNumberOfFrames(take) : 0;
+    rate = take ? vtkMocapTake::GetFrameRate(take) : 0.0;
+    start = take ? vtkMocapTake::GetStartTime(take) : 0.0;
+  }
+  const int extent[6] = { 0, static_cast<int>(frames) - 1, 0,
+    static_cast<int>(this->ParsedRows.size()) - 1, 0, 0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   const double spacing[3] = { rate > 0.0 ? 1.0 / rate : 1.0, 1.0, 1.0 };
   const double origin[3] = { start, 0.0, 0.0 };
@@ -157,6 +206,11 @@ int vtkMocapMotionIndex::RequestInformation(
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 3);
   return 1;
+}
+
+bool vtkMocapMotionIndex::TakeShape(vtkInformation*, vtkIdType&, double&, double&)
+{
+  return false;
 }
 
 int vtkMocapMotionIndex::RequestUpdateExtent(
@@ -179,10 +233,14 @@ int vtkMocapMotionIndex::RequestData(
   output->Initialize();
 
   std::vector<mocap::index::Feature> rows;
-  std::string error;
-  if (!ParseRows(this->Rows, rows, error))
+  for (int f : this->ParsedRows)
   {
-    vtkErrorMacro(<< error);
+    rows.push_back(static_cast<mocap::index::Feature>(f));
+  }
+  std::string error;
+  if (rows.empty())
+  {
+    vtkErrorMacro("Rows names no row");
     return 0;
   }
   mocap::TakeView view;
@@ -209,22 +267,55 @@ int vtkMocapMotionIndex::RequestData(
     bodyMap = vtkSmartPointer<vtkMocapBodyMap>::New();
   }
   mocap::body::BodyMap map;
-  if (!bodyMap->Resolve(take, mocap::index::RequiredRoles(rows), map, error))
+  if (!bodyMap->Resolve(view, mocap::index::RequiredRoles(rows), map, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  this->UpdateProgress(0.1);
-
   const Eigen::Vector3d up = mocap::body::UpVector(vtkMocapTake::GetUpAxis(take));
-  const double metresPerUnit = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
   if (!mocap::body::ResolveRestPoseAlignments(view, map, up, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
+  // A partial body: the rows it cannot give are grey, named in one warning that says once
+  // why each role they need is missing.
+  std::string missingRows, missingWhy;
+  std::size_t computable = 0;
+  for (auto row : rows)
+  {
+    std::string why;
+    if (mocap::index::RowIsComputable(map, row, why))
+    {
+      ++computable;
+      continue;
+    }
+    missingRows += (missingRows.empty() ? "" : ", ") + std::string(mocap::index::FeatureName(row));
+    std::stringstream reasons(why);
+    std::string reason;
+    while (std::getline(reasons, reason, ';'))
+    {
+      reason = reason.substr(reason.find_first_not_of(' '));
+      if (missingWhy.find(reason) == std::string::npos)
+      {
+        missingWhy += (missingWhy.empty() ? "" : "; ") + reason;
+      }
+    }
+  }
+  if (computable == 0)
+  {
+    vtkErrorMacro("no row of the motion index can be computed from this take (body map "
+      << map.Name << "): " << missingWhy);
+    return 0;
+  }
+  if (!missingRows.empty())
+  {
+    vtkWarningMacro("body map " << map.Name << ": rows " << missingRows
+                                << " are missing (grey): " << missingWhy);
+  }
   this->UpdateProgress(0.2);
 
+  const double metresPerUnit = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
   const vtkIdType frames = view.Frames();
   const int R = static_cast<int>(rows.size());
   output->SetExtent(0, static_cast<int>(frames) - 1, 0, R - 1, 0, 0);
@@ -232,7 +323,7 @@ int vtkMocapMotionIndex::RequestData(
   output->SetOrigin(view.StartTime(), 0.0, 0.0);
 
   vtkNew<vtkDoubleArray> angle;
-  angle->SetName("Angle");
+  angle->SetName(A::Angle);
   vtkNew<vtkUnsignedCharArray> colour;
   try
   {
@@ -263,7 +354,7 @@ int vtkMocapMotionIndex::RequestData(
     this->UpdateProgress(0.2 + 0.7 * static_cast<double>(first + pose.Frames) / frames);
   }
 
-  colour->SetName("Colour");
+  colour->SetName(A::Colour);
   mocap::index::AngleColours(
     angle->GetPointer(0), static_cast<std::size_t>(frames * R), colour->GetPointer(0));
 
@@ -272,17 +363,26 @@ int vtkMocapMotionIndex::RequestData(
 
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkStringArray> names;
-  names->SetName("RowNames");
+  names->SetName(A::RowNames);
   for (auto f : rows)
   {
     names->InsertNextValue(mocap::index::FeatureName(f));
   }
   fd->AddArray(names);
-  vtkMocapTake::SetFieldString(fd, "ValueArray", "Angle");
-  vtkMocapTake::SetFieldString(fd, "BodyMap", map.Name);
-  vtkMocapTake::SetFieldString(fd, "PlaneNormal", std::string(1, "XYZ"[this->PlaneNormal]));
-  vtkMocapTake::SetFieldDouble(fd, "DerivativeOrder", 0.0);
-  vtkMocapTake::SetFieldDouble(fd, "FrameRate", view.FrameRate());
+  vtkMocapTake::SetFieldString(fd, A::ValueArray, A::Angle);
+  vtkMocapTake::SetFieldString(fd, A::BodyMap, map.Name);
+  vtkMocapTake::SetFieldString(fd, A::PlaneNormal, std::string(1, "XYZ"[this->PlaneNormal]));
+  vtkMocapTake::SetFieldString(fd, A::MissingRows, missingRows);
+  vtkMocapTake::SetFieldDouble(fd, A::DerivativeOrder, 0.0);
+  vtkMocapTake::SetFieldDouble(fd, A::FrameRate, view.FrameRate());
+  // The take's events (C3D foot strikes, ...) go along, for the strip's ticks and the CSV.
+  for (const char* name : { A::EventTimes, A::EventLabels, A::EventContexts })
+  {
+    if (vtkAbstractArray* a = take->GetFieldData()->GetAbstractArray(name))
+    {
+      fd->AddArray(a);
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

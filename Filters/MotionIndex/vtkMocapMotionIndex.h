@@ -33,7 +33,11 @@
 #include "MocapVTKFiltersMotionIndexModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <string> // for Explain
+#include <vector> // for ParsedRows
+
 class vtkMocapBodyMap;
+class vtkPolyData;
 
 class MOCAPVTKFILTERSMOTIONINDEX_EXPORT vtkMocapMotionIndex : public vtkImageAlgorithm
 {
@@ -72,6 +76,14 @@ public:
 
   vtkMTimeType GetMTime() override;
 
+  /**
+   * What the index would do with `take`, in words (mocap-index --explain): the body map chosen
+   * and, per role, where it comes from or why it is missing (mocap::body::ExplainBodyMap);
+   * then each requested row, "ok" or why it is missing. The row names printed are those Rows
+   * accepts.
+   */
+  std::string Explain(vtkPolyData* take);
+
 protected:
   vtkMocapMotionIndex();
   ~vtkMocapMotionIndex() override;
@@ -81,11 +93,16 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// The take's frame count, rate and start from the producer's information keys; false when
+  /// the producer publishes none.
+  bool TakeShape(vtkInformation* inInfo, vtkIdType& frames, double& rate, double& start);
+
   int PlaneNormal = X;
   char* Rows = nullptr;
   vtkMocapBodyMap* BodyMap = nullptr;
 
 private:
+  std::vector<int> ParsedRows; // Rows as mocap::index::Feature, parsed in RequestInformation
   vtkMocapMotionIndex(const vtkMocapMotionIndex&) = delete;
   void operator=(const vtkMocapMotionIndex&) = delete;
 };

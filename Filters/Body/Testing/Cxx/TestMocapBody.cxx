@@ -131,29 +131,39 @@ TEST(Body, ChoosesTheBiovisionAndMocapBankMaps)
   EXPECT_EQ(map.Positions[static_cast<int>(Role::RightHand)].Names[0], "RightWrist");
 }
 
-TEST(Body, SkeletonMapsNeedOrientations)
+TEST(Body, SkeletonWithoutOrientationsFallsBackToFramesFromTheHipsAndShoulders)
 {
   BodyMap map;
   std::string error;
-  EXPECT_FALSE(ChooseBuiltinMap(
-    CMUJoints, false, IndexRoles(), SensorRigOffsets(), MarkerSetSettings(), map, error));
-  EXPECT_NE(error.find("no body map matches: missing Waist, Back"), std::string::npos) << error;
+  ASSERT_TRUE(ChooseBuiltinMap(
+    CMUJoints, false, IndexRoles(), SensorRigOffsets(), MarkerSetSettings(), map, error))
+    << error;
+  EXPECT_EQ(map.Name, "cmu");
+  EXPECT_EQ(map.Frames[0].Type, FrameSource::Points);
+  EXPECT_TRUE(map.Frames[0].SecondaryIsUp);
+  EXPECT_EQ(map.Frames[0].Primary.From[0], "RightUpLeg");
+  EXPECT_EQ(map.Frames[1].Primary.To.size(), 2u);
+  EXPECT_NE(map.FrameNotes[0].find("no joint orientations"), std::string::npos);
 }
 
-TEST(Body, SaysWhatATakeLacks)
+TEST(Body, APartialBodyIsMappedAndSaysWhatItLacks)
 {
   std::vector<std::string> names(CMUJoints.begin(), CMUJoints.end());
   names.erase(std::find(names.begin(), names.end(), "RightHand"));
   names.erase(std::find(names.begin(), names.end(), "LeftFoot"));
   BodyMap map;
   std::string error;
-  EXPECT_FALSE(ChooseBuiltinMap(
-    names, true, IndexRoles(), SensorRigOffsets(), MarkerSetSettings(), map, error));
-  EXPECT_EQ(error.rfind("no body map matches: missing RightHand, LeftFoot (closest built-in map: "
-                        "cmu; ",
-              0),
-    0u)
+  ASSERT_TRUE(ChooseBuiltinMap(
+    names, true, IndexRoles(), SensorRigOffsets(), MarkerSetSettings(), map, error))
     << error;
+  EXPECT_EQ(map.Name, "cmu");
+  const auto missing = MissingRoles(map, IndexRoles());
+  EXPECT_EQ(JoinRoleNames(missing), "RightHand, LeftFoot");
+  EXPECT_EQ(map.Notes[static_cast<int>(Role::RightHand)], "missing (no joint named righthand)");
+  // Nothing at all: an error naming the closest map.
+  EXPECT_FALSE(ChooseBuiltinMap({ "a", "b" }, false, IndexRoles(), SensorRigOffsets(),
+    MarkerSetSettings(), map, error));
+  EXPECT_EQ(error.rfind("no body map matches: missing Waist, Back", 0), 0u) << error;
 }
 
 TEST(Body, SensorRigShouldersAndHipsAreOffsetsInTheTrunkSensorFrames)
@@ -375,7 +385,10 @@ TEST(Body, UnitsAndUpAxis)
   EXPECT_DOUBLE_EQ(MetresPerUnit("cm"), 0.01);
   EXPECT_DOUBLE_EQ(MetresPerUnit("m"), 1.0);
   EXPECT_DOUBLE_EQ(MetresPerUnit("in"), 0.0254);
-  EXPECT_DOUBLE_EQ(MetresPerUnit(""), 1.0);
+  // A unit the one table does not know (or none) is refused, not taken as metres.
+  EXPECT_EQ(MetresPerUnit(""), 0.0);
+  EXPECT_EQ(MetresPerUnit("furlong"), 0.0);
+  EXPECT_DOUBLE_EQ(MetresPerUnit("millimetres"), 0.001);
   EXPECT_EQ(UpVector("Z"), Eigen::Vector3d::UnitZ());
   EXPECT_EQ(UpVector("-Z"), -Eigen::Vector3d::UnitZ());
   EXPECT_EQ(UpVector(""), Eigen::Vector3d::UnitY());

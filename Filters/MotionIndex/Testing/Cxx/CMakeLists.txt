@@ -2,6 +2,10 @@ mocap_add_gtest(TestMocapMotionIndex
   SOURCES TestMocapMotionIndex.cxx
   LINK MocapVTK::FiltersMotionIndex MocapVTK::FiltersBody MocapVTK::CommonCore VTK::IOImage
   LABELS unit)
+mocap_add_gtest(TestMocapMotionIndexMarkerSets
+  SOURCES TestMocapMotionIndexMarkerSets.cxx
+  LINK MocapVTK::FiltersMotionIndex MocapVTK::FiltersBody MocapVTK::CommonCore
+  LABELS unit)
 mocap_add_gtest(TestMocapIndexDerivative
   SOURCES TestMocapIndexDerivative.cxx
   LINK MocapVTK::FiltersMotionIndex MocapVTK::CommonCore
@@ -18,4 +22,12 @@ if (TARGET MocapVTK::IOBVH)
   target_compile_definitions(TestMocapMotionIndexCorpus PRIVATE
     "MOCAP_PYTHON=\"${Python3_EXECUTABLE}\""
     "MOCAP_INDEX_CHECK_SCRIPT=\"${CMAKE_CURRENT_SOURCE_DIR}/../Python/check_index_bvh.py\"")
+endif ()
+mocap_add_gtest(TestMocapMotionIndexOrientationOnly
+  SOURCES TestMocapMotionIndexOrientationOnly.cxx
+  LINK MocapVTK::FiltersMotionIndex MocapVTK::CommonCore
+  LABELS data)
+if (TARGET MocapVTK::IOSensorTable)
+  target_link_libraries(TestMocapMotionIndexOrientationOnly PRIVATE MocapVTK::IOSensorTable)
+  target_compile_definitions(TestMocapMotionIndexOrientationOnly PRIVATE MOCAP_HAVE_STO_READER)
 endif ()

@@ -229,7 +229,43 @@ TEST(MotionIndex, ColourRuleAtTheFiveReferenceAngles)
   EXPECT_EQ(rgb[0], 227);
 }
 
-TEST(MotionIndex, ReportsTheRolesATakeLacks)
+TEST(MotionIndex, APartialBodyGivesItsRowsAndNamesTheOthersInOneWarning)
+{
+  // Hips, Spine and the two hip joints of a skeleton: the waist row only.
+  auto take = vtkSmartPointer<vtkPolyData>::New();
+  vtkMocapTake::Initialize(take, 2, 4, true);
+  vtkMocapTake::SetJoint(take, 0, "Hips", -1);
+  vtkMocapTake::SetJoint(take, 1, "Spine", 0);
+  vtkMocapTake::SetJoint(take, 2, "LeftUpLeg", 0);
+  vtkMocapTake::SetJoint(take, 3, "RightUpLeg", 0);
+  for (vtkIdType f = 0; f < 2; ++f)
+  {
+    take->GetPoints()->SetPoint(f * 4 + 2, 0.1, 0.0, 0.0);
+    take->GetPoints()->SetPoint(f * 4 + 3, -0.1, 0.0, 0.0);
+  }
+  vtkMocapTake::SetFrameRate(take, 30);
+  vtkNew<vtkMocapMotionIndex> index;
+  index->SetInputData(take);
+  mocap::testing::ExpectVTKMessages expect;
+  index->Update();
+  ASSERT_EQ(expect.Messages().size(), 1u) << expect.Text();
+  EXPECT_NE(expect.Text().find("rows RightHand, LeftHand, RightElbow, LeftElbow, RightKnee, "
+                               "LeftKnee, RightFoot, LeftFoot are missing (grey)"),
+    std::string::npos)
+    << expect.Text();
+  EXPECT_NE(expect.Text().find("RightShoulder: missing (no joint named rightarm)"),
+    std::string::npos)
+    << expect.Text();
+  vtkImageData* out = index->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 18);
+  EXPECT_NEAR(AngleAt(out, Waist, 0), 0.0, 1e-9);
+  EXPECT_TRUE(std::isnan(AngleAt(out, RHand, 0)));
+  EXPECT_EQ(ColourAt(out, RKnee, 1), (std::array<int, 3>{ 128, 128, 128 }));
+  EXPECT_EQ(vtkMocapTake::GetFieldString(out->GetFieldData(), "MissingRows"),
+    "RightHand, LeftHand, RightElbow, LeftElbow, RightKnee, LeftKnee, RightFoot, LeftFoot");
+}
+
+TEST(MotionIndex, ATakeWithNoComputableRowIsAnError)
 {
   auto take = vtkSmartPointer<vtkPolyData>::New();
   vtkMocapTake::Initialize(take, 2, 2, true);
@@ -238,12 +274,13 @@ TEST(MotionIndex, ReportsTheRolesATakeLacks)
   vtkMocapTake::SetFrameRate(take, 30);
   vtkNew<vtkMocapMotionIndex> index;
   index->SetInputData(take);
+  index->SetRows("RightHand, left_knee");
   mocap::testing::ExpectVTKMessages expect;
   index->Update();
-  EXPECT_NE(expect.Text().find("no body map matches: missing"), std::string::npos)
+  EXPECT_EQ(index->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(expect.Text().find("no row of the motion index can be computed"), std::string::npos)
     << expect.Text();
-  EXPECT_NE(expect.Text().find("RightHand"), std::string::npos) << expect.Text();
-  EXPECT_NE(expect.Text().find("closest built-in map"), std::string::npos) << expect.Text();
+  EXPECT_NE(expect.Text().find("RightShoulder"), std::string::npos) << expect.Text();
 }
 
 TEST(MotionIndex, RejectsABadRowName)
@@ -304,6 +341,50 @@ TEST(MotionIndex, StripPutsTheFirstRowOnTopAndWritesAPNG)
   EXPECT_EQ(pixel(1, 21, 1), 0);
   EXPECT_EQ(pixel(0, 0, 0), 255);  // left foot at frame 0: yellow
   EXPECT_EQ(pixel(0, 0, 1), 255);
+}
+
+TEST(MotionIndex, EventsAreThinTicksOnTheirSidesRows)
+{
+  auto take = StandingRig(10);
+  vtkNew<vtkDoubleArray> times;
+  times->SetName("EventTimes");
+  times->InsertNextValue(0.03); // frame 3 at 100 Hz
+  times->InsertNextValue(0.07);
+  vtkNew<vtkStringArray> labels;
+  labels->SetName("EventLabels");
+  labels->InsertNextValue("Foot Strike");
+  labels->InsertNextValue("Event");
+  vtkNew<vtkStringArray> contexts;
+  contexts->SetName("EventContexts");
+  contexts->InsertNextValue("Left");
+  contexts->InsertNextValue("General");
+  take->GetFieldData()->AddArray(times);
+  take->GetFieldData()->AddArray(labels);
+  take->GetFieldData()->AddArray(contexts);
+  vtkNew<vtkMocapMotionIndex> index;
+  index->SetInputData(take);
+  vtkNew<vtkMocapIndexStrip> strip;
+  strip->SetInputConnection(index->GetOutputPort());
+  strip->SetRowHeight(8);
+  strip->Update();
+  vtkImageData* png = strip->GetOutput();
+  auto pixel = [&](int x, int y, int c) {
+    return static_cast<int>(png->GetScalarComponentAsDouble(x, y, 0, c));
+  };
+  // Row r's band is y in [(8 - r) 8, (9 - r) 8); a tick covers its top 2 pixels.
+  const int lknee = 6, rknee = 5, waist = 4;
+  auto top = [](int row) { return (9 - row) * 8 - 1; };
+  EXPECT_EQ(pixel(3, top(lknee), 0) + pixel(3, top(lknee), 1), 0);     // black: left
+  EXPECT_EQ(pixel(3, top(lknee) - 1, 1), 0);
+  EXPECT_EQ(pixel(3, top(lknee) - 2, 1), 255);                          // below the tick
+  EXPECT_EQ(pixel(3, top(rknee), 1), 255);                              // right row: none
+  EXPECT_EQ(pixel(2, top(lknee), 1), 255);                              // one column only
+  EXPECT_EQ(pixel(7, top(rknee), 0) + pixel(7, top(waist), 0), 0);      // General: every row
+  vtkNew<vtkMocapIndexStrip> plain;
+  plain->SetInputConnection(index->GetOutputPort());
+  plain->EventTicksOff();
+  plain->Update();
+  EXPECT_EQ(plain->GetOutput()->GetScalarComponentAsDouble(3, 7, 0, 1), 255.0);
 }
 
 TEST(MotionIndex, BinningKeepsTheLargestMagnitude)

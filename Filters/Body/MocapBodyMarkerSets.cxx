@@ -1,0 +1,641 @@
+// Built-in body maps for marker sets: which anatomical landmark each marker name of a set
+// stands for, and one rule for turning the landmarks a take has into joint centres and the
+// pelvis and thorax frames (Documentation/BodyModel.md cites each choice).
+#include "MocapBodyMaps.h"
+#include "MocapBodyNames.h"
+
+#include <algorithm>
+
+namespace mocap
+{
+namespace body
+{
+using namespace names;
+
+namespace
+{
+/// The landmarks the joint-centre rules use.
+enum class Mark : int
+{
+  // sided
+  ASIS = 0,
+  PSIS,
+  Shoulder, // acromion / shoulder marker
+  SJC,
+  ElbowLat,
+  ElbowMed,
+  EJC,
+  WristRad,
+  WristUln,
+  Wrist, // one wrist marker
+  WJC,
+  Finger,
+  HJC,
+  Trochanter,
+  KneeLat,
+  KneeMed,
+  KJC,
+  AnkleLat,
+  AnkleMed,
+  AJC,
+  Heel,
+  // unsided
+  Sacrum,
+  MidPSIS,
+  C7,
+  T10, // T10 or T8
+  Clav, // jugular notch / clavicle
+  Strn, // xiphoid / sternum
+  Head,
+  Count
+};
+constexpr int SidedCount = static_cast<int>(Mark::Sacrum);
+
+struct Spellings
+{
+  Mark Landmark;
+  /// The set's own spellings; '%' stands for the side (L/R, also Left/Right).
+  std::vector<const char*> Names;
+};
+
+struct MarkerSet
+{
+  const char* Name;
+  std::vector<Spellings> Table;
+};
+
+// Joint centres that a model computed upstream (Plug-in-Gait, OpenSim, Visual3D outputs).
+const std::vector<Spellings>& JointCentres()
+{
+  static const std::vector<Spellings> t = {
+    { Mark::HJC, { "%HJC", "%_HJC", "%HipJC", "%.HipJoint" } },
+    { Mark::KJC, { "%KJC", "%KneeJC", "%.KneeJoint" } },
+    { Mark::AJC, { "%AJC", "%AnkleJC", "%.AnkleJoint" } },
+    { Mark::SJC, { "%SJC", "%ShoulderJC" } },
+    { Mark::EJC, { "%EJC", "%ElbowJC" } },
+    { Mark::WJC, { "%WJC", "%WristJC" } },
+  };
+  return t;
+}
+
+// The sets, in the order Auto tries them; the sources are in Documentation/BodyModel.md.
+const std::vector<MarkerSet>& MarkerSets()
+{
+  static const std::vector<MarkerSet> sets = {
+    { "plug-in-gait",
+      { { Mark::ASIS, { "%ASI", "%FWT" } }, { Mark::PSIS, { "%PSI", "%BWT" } },
+        { Mark::Sacrum, { "SACR" } }, { Mark::C7, { "C7" } }, { Mark::T10, { "T10" } },
+        { Mark::Clav, { "CLAV" } }, { Mark::Strn, { "STRN" } }, { Mark::Shoulder, { "%SHO" } },
+        { Mark::ElbowLat, { "%ELB" } }, { Mark::WristRad, { "%WRA" } },
+        { Mark::WristUln, { "%WRB" } }, { Mark::Finger, { "%FIN" } },
+        { Mark::KneeLat, { "%KNE", "%LFC" } }, { Mark::KneeMed, { "%MFC", "%KNM" } },
+        { Mark::AnkleLat, { "%ANK", "%LMAL" } }, { Mark::AnkleMed, { "%MMAL", "%MED" } },
+        { Mark::Heel, { "%HEE", "%CAL" } },
+        { Mark::Head, { "LFHD", "RFHD", "LBHD", "RBHD" } } } },
+    { "helen-hayes",
+      { { Mark::ASIS, { "%ASI" } }, { Mark::Sacrum, { "VSAC", "SACR" } },
+        { Mark::Shoulder, { "%SHO" } }, { Mark::ElbowLat, { "%ELB" } },
+        { Mark::Wrist, { "%WRI" } }, { Mark::KneeLat, { "%KNE" } },
+        { Mark::AnkleLat, { "%ANK" } }, { Mark::Heel, { "%HEE" } },
+        { Mark::Head, { "THEA", "FHEA", "RHEA" } } } },
+    { "cleveland",
+      { { Mark::ASIS, { "%.ASIS" } }, { Mark::Sacrum, { "V.Sacral", "Sacral" } },
+        { Mark::KneeLat, { "%.Knee", "%.Knee.Lateral" } },
+        { Mark::KneeMed, { "%.Knee.Medial", "%.Med.Knee" } },
+        { Mark::AnkleLat, { "%.Ankle", "%.Ankle.Lateral" } },
+        { Mark::AnkleMed, { "%.Ankle.Medial", "%.Med.Ankle" } }, { Mark::Heel, { "%.Heel" } },
+        { Mark::Shoulder, { "%.Shoulder" } }, { Mark::ElbowLat, { "%.Elbow" } },
+        { Mark::Wrist, { "%.Wrist" } } } },
+    { "cast",
+      { { Mark::ASIS, { "%ASIS" } }, { Mark::PSIS, { "%PSIS" } },
+        { Mark::Trochanter, { "%GT", "%GTR" } }, { Mark::KneeLat, { "%LE", "%FLE" } },
+        { Mark::KneeMed, { "%ME", "%FME" } }, { Mark::AnkleLat, { "%LM", "%LMAL" } },
+        { Mark::AnkleMed, { "%MM", "%MMAL" } }, { Mark::Heel, { "%CA", "%HEEL" } },
+        { Mark::Shoulder, { "%AC", "%ACR" } }, { Mark::ElbowLat, { "%LHE" } },
+        { Mark::ElbowMed, { "%MHE" } }, { Mark::WristRad, { "%RS" } },
+        { Mark::WristUln, { "%US" } } } },
+    { "codamotion",
+      { { Mark::ASIS, { "%.ASIS" } }, { Mark::PSIS, { "%.PSIS" } },
+        { Mark::Sacrum, { "Sacrum", "SACR" } }, { Mark::KneeLat, { "%.Knee", "%.Knee.Lat" } },
+        { Mark::KneeMed, { "%.Knee.Med" } }, { Mark::AnkleLat, { "%.Ankle", "%.Ankle.Lat" } },
+        { Mark::AnkleMed, { "%.Ankle.Med" } }, { Mark::Heel, { "%.Heel" } },
+        { Mark::Shoulder, { "%.Shoulder" } }, { Mark::ElbowLat, { "%.Elbow" } },
+        { Mark::Wrist, { "%.Wrist" } }, { Mark::C7, { "C7" } } } },
+    { "bts",
+      { { Mark::ASIS, { "% asis" } }, { Mark::PSIS, { "% psis" } },
+        { Mark::Sacrum, { "sacrum" } }, { Mark::KneeLat, { "% knee 1", "% knee" } },
+        { Mark::KneeMed, { "% knee 2", "% knee med" } },
+        { Mark::AnkleLat, { "% mall", "% ankle" } }, { Mark::AnkleMed, { "% mall med" } },
+        { Mark::Heel, { "% heel" } }, { Mark::C7, { "c7" } },
+        { Mark::Shoulder, { "% should", "% shoulder", "% acromion" } },
+        { Mark::ElbowLat, { "% elbow", "% elbow 1" } }, { Mark::Wrist, { "% wrist" } } } },
+    { "qualisys-isb",
+      { { Mark::ASIS, { "%_IAS", "%_ASIS", "%ASIS", "ASIS%" } },
+        { Mark::PSIS, { "%_IPS", "%_PSIS", "%PSIS", "PSIS%" } }, { Mark::Sacrum, { "SACR", "MIDPSIS" } },
+        { Mark::C7, { "CV7", "C7" } }, { Mark::T10, { "TV8", "TV10", "T8" } },
+        { Mark::Clav, { "SJN", "SNJ", "IJ" } }, { Mark::Strn, { "SXS", "PX" } },
+        { Mark::Shoulder, { "%_SAE", "%_SAJ", "%_SHO" } }, { Mark::ElbowLat, { "%_HLE" } },
+        { Mark::ElbowMed, { "%_HME" } }, { Mark::WristRad, { "%_RSP" } },
+        { Mark::WristUln, { "%_USP", "%_UHE" } }, { Mark::Finger, { "%_HM2", "%_HM5" } },
+        { Mark::Trochanter, { "%_FTC" } }, { Mark::KneeLat, { "%_FLE", "%_KNEE" } },
+        { Mark::KneeMed, { "%_FME" } }, { Mark::AnkleLat, { "%_FAL", "%_ANKLE" } },
+        { Mark::AnkleMed, { "%_TAM" } }, { Mark::Heel, { "%_FCC" } },
+        { Mark::Head, { "L_HDF", "R_HDF", "L_HDB", "R_HDB" } } } },
+    { "opensim-gait2354",
+      { { Mark::ASIS, { "%.ASIS" } }, { Mark::Sacrum, { "V.Sacral" } },
+        { Mark::Clav, { "Sternum" } }, { Mark::Shoulder, { "%.Acromium" } },
+        { Mark::ElbowLat, { "%.Elbow" } }, { Mark::WristRad, { "%.Wrist.Lat" } },
+        { Mark::WristUln, { "%.Wrist.Med" } }, { Mark::KneeLat, { "%.Knee.Lat" } },
+        { Mark::KneeMed, { "%.Knee.Med" } }, { Mark::AnkleLat, { "%.Ankle.Lat" } },
+        { Mark::AnkleMed, { "%.Ankle.Med" } }, { Mark::Heel, { "%.Heel" } },
+        { Mark::Head, { "Top.Head", "R.Temple", "L.Temple" } } } },
+    { "opensim-rajagopal",
+      { { Mark::ASIS, { "%ASI", "%.ASIS" } }, { Mark::PSIS, { "%PSI", "%.PSIS" } },
+        { Mark::Sacrum, { "S2" } }, { Mark::MidPSIS, { "MidPSIS" } }, { Mark::C7, { "C7" } },
+        { Mark::Clav, { "CLAV", "MidClavicle" } }, { Mark::Shoulder, { "%ACR", "%.Shoulder" } },
+        { Mark::ElbowLat, { "%LEL", "%.Elbow" } }, { Mark::ElbowMed, { "%MEL", "%.MElbow" } },
+        { Mark::WristRad, { "%FAradius" } }, { Mark::WristUln, { "%FAulna" } },
+        { Mark::Wrist, { "%.Wrist" } }, { Mark::KneeLat, { "%LFC", "%.Knee" } },
+        { Mark::KneeMed, { "%MFC", "%.MKnee" } }, { Mark::AnkleLat, { "%LMAL", "%.Ankle" } },
+        { Mark::AnkleMed, { "%MMAL", "%.MAnkle" } }, { Mark::Heel, { "%CAL", "%.Heel" } },
+        { Mark::Head, { "Head" } } } },
+    { "opensim-hamner",
+      { { Mark::ASIS, { "%.ASIS" } }, { Mark::Sacrum, { "V.Sacral" } },
+        { Mark::C7, { "C7" } }, { Mark::T10, { "T10" } }, { Mark::Clav, { "Clavicle" } },
+        { Mark::Strn, { "Sternum" } }, { Mark::Shoulder, { "%.Acromium" } },
+        { Mark::ElbowLat, { "%.Elbow" } }, { Mark::ElbowMed, { "%MEL" } },
+        { Mark::WristRad, { "%.Wrist.Lat", "%FAradius" } },
+        { Mark::WristUln, { "%.Wrist.Med", "%FAulna" } }, { Mark::KneeLat, { "%.Knee.Lat" } },
+        { Mark::KneeMed, { "%.Knee.Med" } }, { Mark::AnkleLat, { "%.Ankle.Lat" } },
+        { Mark::AnkleMed, { "%.Ankle.Med" } }, { Mark::Heel, { "%.Heel" } } } },
+    { "motek-hbm",
+      { { Mark::ASIS, { "%ASIS", "%ASI" } }, { Mark::PSIS, { "%PSIS", "%PSI" } },
+        { Mark::Trochanter, { "%GTRO" } }, { Mark::KneeLat, { "%LEK" } },
+        { Mark::KneeMed, { "%MEK" } }, { Mark::AnkleLat, { "%LM" } },
+        { Mark::AnkleMed, { "%MM" } }, { Mark::Heel, { "%HEE" } }, { Mark::C7, { "C7" } },
+        { Mark::T10, { "T10" } }, { Mark::Clav, { "CLAV" } }, { Mark::Strn, { "STRN", "XIPH" } },
+        { Mark::Shoulder, { "%SHO", "%AC" } }, { Mark::ElbowLat, { "%LEE" } },
+        { Mark::ElbowMed, { "%MEE" } }, { Mark::WristRad, { "%RSP" } },
+        { Mark::WristUln, { "%USP" } } } },
+    { "visual3d",
+      { { Mark::ASIS, { "%ASI", "%ASIS" } }, { Mark::PSIS, { "%PSI", "%PSIS" } },
+        { Mark::Trochanter, { "%GTR" } }, { Mark::KneeLat, { "%LKN", "%KNL" } },
+        { Mark::KneeMed, { "%MKN", "%KNM" } }, { Mark::AnkleLat, { "%LAN", "%ANL" } },
+        { Mark::AnkleMed, { "%MAN", "%ANM" } }, { Mark::Heel, { "%HEE", "%HEEL" } },
+        { Mark::Shoulder, { "%SHO", "%ACR" } }, { Mark::ElbowLat, { "%LEL" } },
+        { Mark::ElbowMed, { "%MEL" } }, { Mark::WristRad, { "%RST", "%WRR" } },
+        { Mark::WristUln, { "%UST", "%WRU" } } } },
+  };
+  return sets;
+}
+
+// The lookup keys of one spelling for one side ("" side for an unsided landmark).
+std::vector<std::string> Keys(const char* spelling, bool right)
+{
+  const std::string s(spelling);
+  const auto pos = s.find('%');
+  if (pos == std::string::npos)
+  {
+    return { Normalise(s) };
+  }
+  std::vector<std::string> out;
+  for (const char* side : right ? std::vector<const char*>{ "R", "Right" }
+                                : std::vector<const char*>{ "L", "Left" })
+  {
+    out.push_back(Normalise(s.substr(0, pos) + side + s.substr(pos + 1)));
+  }
+  return out;
+}
+
+// Every key of a landmark in one table.
+void AddKeys(const std::vector<Spellings>& table, Mark m, bool right, std::vector<std::string>& k)
+{
+  for (const auto& e : table)
+  {
+    if (e.Landmark == m)
+    {
+      for (const char* n : e.Names)
+      {
+        for (auto& key : Keys(n, right))
+        {
+          if (std::find(k.begin(), k.end(), key) == k.end())
+          {
+            k.push_back(key);
+          }
+        }
+      }
+    }
+  }
+}
+
+// The take's markers for every landmark: the chosen set's spellings first, then the joint
+// centres, then every other set's (a lab that mixes two sets' names still gets its roles).
+class Landmarks
+{
+public:
+  Landmarks(const Resolver& r, const MarkerSet& chosen)
+  {
+    for (int m = 0; m < static_cast<int>(Mark::Count); ++m)
+    {
+      for (int side = 0; side < (m < SidedCount ? 2 : 1); ++side)
+      {
+        const bool right = side == 1;
+        std::vector<std::string> keys;
+        AddKeys(chosen.Table, static_cast<Mark>(m), right, keys);
+        AddKeys(JointCentres(), static_cast<Mark>(m), right, keys);
+        for (const auto& other : MarkerSets())
+        {
+          AddKeys(other.Table, static_cast<Mark>(m), right, keys);
+        }
+        if (static_cast<Mark>(m) == Mark::Head)
+        {
+          // Every head marker present, averaged.
+          for (const auto& k : keys)
+          {
+            const std::string n = r.Find({ k });
+            if (!n.empty() && std::find(this->HeadNames.begin(), this->HeadNames.end(), n) ==
+                this->HeadNames.end())
+            {
+              this->HeadNames.push_back(n);
+            }
+          }
+          continue;
+        }
+        this->Found[m][side] = r.Find(keys);
+        this->Tried[m][side] = keys;
+      }
+    }
+  }
+  const std::string& Get(Mark m, bool right = false) const
+  {
+    return this->Found[static_cast<int>(m)][right && static_cast<int>(m) < SidedCount ? 1 : 0];
+  }
+  bool Has(Mark m, bool right = false) const { return !this->Get(m, right).empty(); }
+  /// The first few keys tried, for a "missing" note.
+  std::string TriedText(Mark m, bool right = false) const
+  {
+    const auto& t = this->Tried[static_cast<int>(m)][right ? 1 : 0];
+    std::vector<std::string> first(t.begin(), t.begin() + std::min<std::size_t>(t.size(), 4));
+    return JoinCandidates(first) + (t.size() > 4 ? "|..." : "");
+  }
+  std::vector<std::string> HeadNames;
+
+private:
+  std::string Found[static_cast<int>(Mark::Count)][2];
+  std::vector<std::string> Tried[static_cast<int>(Mark::Count)][2];
+};
+
+// How many of a set's own spellings the take has (the set's "vote").
+int CountOwnNames(const MarkerSet& set, const Resolver& r)
+{
+  int n = 0;
+  for (const auto& e : set.Table)
+  {
+    for (const char* spelling : e.Names)
+    {
+      for (bool right : { false, true })
+      {
+        for (const auto& k : Keys(spelling, right))
+        {
+          n += r.Has(k) ? 1 : 0;
+        }
+        if (std::string(spelling).find('%') == std::string::npos)
+        {
+          break;
+        }
+      }
+    }
+  }
+  return n;
+}
+
+std::vector<std::string> Present(const Landmarks& lm, std::initializer_list<Mark> marks)
+{
+  std::vector<std::string> out;
+  for (Mark m : marks)
+  {
+    if (lm.Has(m))
+    {
+      out.push_back(lm.Get(m));
+    }
+  }
+  return out;
+}
+
+PositionSource Midpoint(const std::string& a, const std::string& b)
+{
+  return b.empty() ? PointsOf({ a }) : PointsOf({ a, b });
+}
+} // namespace
+
+FrameSource LevelFrame(const std::vector<std::string>& right, const std::vector<std::string>& left)
+{
+  FrameSource f;
+  f.Type = FrameSource::Points;
+  f.Primary = { 0, right, left };
+  f.Secondary = { 1, {}, {} };
+  f.SecondaryIsUp = true;
+  return f;
+}
+
+FrameSource ShouldersOverPelvisFrame(const std::vector<std::string>& bottom,
+  const std::vector<std::string>& top, const std::vector<std::string>& right,
+  const std::vector<std::string>& left)
+{
+  FrameSource f;
+  f.Type = FrameSource::Points;
+  f.Primary = { 1, bottom, top };
+  f.Secondary = { 0, right, left };
+  return f;
+}
+
+std::vector<std::string> MarkerSetNames()
+{
+  std::vector<std::string> out;
+  for (const auto& s : MarkerSets())
+  {
+    out.emplace_back(s.Name);
+  }
+  return out;
+}
+
+int MarkerSetVote(const std::string& name, const std::vector<std::string>& names)
+{
+  const Resolver r(names);
+  for (const auto& s : MarkerSets())
+  {
+    if (name == s.Name)
+    {
+      return CountOwnNames(s, r);
+    }
+  }
+  return 0;
+}
+
+bool MakeMarkerSetMap(const std::string& name, const std::vector<std::string>& names,
+  const MarkerSetSettings& settings, BodyMap& map)
+{
+  const MarkerSet* set = nullptr;
+  for (const auto& s : MarkerSets())
+  {
+    if (name == s.Name)
+    {
+      set = &s;
+    }
+  }
+  if (!set)
+  {
+    return false;
+  }
+  map = BodyMap();
+  map.Name = set->Name;
+  const Resolver r(names);
+  const Landmarks lm(r, *set);
+  auto note = [&](Role role, const std::string& text) { map.Notes[RoleIndex(role)] = text; };
+
+  // ----- pelvis (Waist) -----
+  const std::string lasi = lm.Get(Mark::ASIS, false), rasi = lm.Get(Mark::ASIS, true);
+  const std::string lpsi = lm.Get(Mark::PSIS, false), rpsi = lm.Get(Mark::PSIS, true);
+  std::vector<std::string> posterior;
+  if (!lpsi.empty() && !rpsi.empty())
+  {
+    posterior = { lpsi, rpsi };
+  }
+  else if (lm.Has(Mark::Sacrum) || lm.Has(Mark::MidPSIS))
+  {
+    posterior = { lm.Has(Mark::Sacrum) ? lm.Get(Mark::Sacrum) : lm.Get(Mark::MidPSIS) };
+  }
+  const std::string lhjc = lm.Get(Mark::HJC, false), rhjc = lm.Get(Mark::HJC, true);
+  const std::string lgt = lm.Get(Mark::Trochanter, false), rgt = lm.Get(Mark::Trochanter, true);
+  std::vector<std::string> pelvisPoints;
+  FrameSource& waist = map.Frames[0];
+  if (!lasi.empty() && !rasi.empty() && !posterior.empty())
+  {
+    // Plug-in-Gait / Davis et al. (1991): x RASI -> LASI, z posterior -> mid-ASIS.
+    waist.Type = FrameSource::Points;
+    waist.Primary = { 0, { rasi }, { lasi } };
+    waist.Secondary = { 2, posterior, { lasi, rasi } };
+    pelvisPoints = { lasi, rasi };
+    pelvisPoints.insert(pelvisPoints.end(), posterior.begin(), posterior.end());
+    map.FrameNotes[0] = "from " + rasi + " -> " + lasi + " and " + JoinNames(posterior) +
+      " -> mid-ASIS (Davis et al. 1991)";
+  }
+  else if (!lasi.empty() && !rasi.empty())
+  {
+    waist = LevelFrame({ rasi }, { lasi });
+    pelvisPoints = { lasi, rasi };
+    map.FrameNotes[0] = "from " + rasi + " -> " + lasi +
+      ", levelled (no PSIS or sacrum marker: the pelvis's tilt is unknown, Waist row missing)";
+  }
+  else if ((!lhjc.empty() && !rhjc.empty()) || (!lgt.empty() && !rgt.empty()))
+  {
+    const bool jc = !lhjc.empty() && !rhjc.empty();
+    waist = LevelFrame({ jc ? rhjc : rgt }, { jc ? lhjc : lgt });
+    pelvisPoints = { jc ? lhjc : lgt, jc ? rhjc : rgt };
+    map.FrameNotes[0] = "from the " + std::string(jc ? "hip joint centres" : "trochanters") +
+      ", levelled (no two ASIS markers: the pelvis's tilt is unknown, Waist row missing)";
+  }
+  else
+  {
+    map.FrameNotes[0] = "missing (needs two ASIS markers, tried " + lm.TriedText(Mark::ASIS) +
+      ", or two hip joint centres or trochanters)";
+  }
+  if (!pelvisPoints.empty())
+  {
+    map.Positions[RoleIndex(Role::Waist)] = PointsOf(pelvisPoints);
+    note(Role::Waist, "centroid of " + JoinNames(pelvisPoints));
+  }
+  else
+  {
+    note(Role::Waist, map.FrameNotes[0]);
+  }
+
+  // ----- hips -----
+  for (bool right : { true, false })
+  {
+    const Role role = right ? Role::RightHip : Role::LeftHip;
+    const std::string hjc = lm.Get(Mark::HJC, right);
+    const std::string gt = lm.Get(Mark::Trochanter, right);
+    if (!hjc.empty())
+    {
+      map.Positions[RoleIndex(role)] = PointsOf({ hjc });
+      note(role, hjc + " (a joint centre computed upstream)");
+    }
+    else if (!lasi.empty() && !rasi.empty())
+    {
+      PositionSource p;
+      p.Type = PositionSource::HipRegression;
+      p.Names = { lasi, rasi };
+      p.Offset = settings.HipRegression;
+      p.Side = right ? -1 : 1;
+      map.Positions[RoleIndex(role)] = p;
+      note(role, "Bell, Brand & Pedersen (1989) regression from " + lasi + " and " + rasi);
+    }
+    else if (!gt.empty())
+    {
+      map.Positions[RoleIndex(role)] = PointsOf({ gt });
+      note(role, gt + " (the greater trochanter: lateral to the joint centre)");
+    }
+    else
+    {
+      note(role, "missing (no hip joint centre, no two ASIS, no trochanter: tried " +
+          lm.TriedText(Mark::Trochanter, right) + ")");
+    }
+  }
+
+  // ----- thorax (Back) -----
+  const std::string c7 = lm.Get(Mark::C7), t10 = lm.Get(Mark::T10);
+  const std::string clav = lm.Get(Mark::Clav), strn = lm.Get(Mark::Strn);
+  const std::string lsho = lm.Get(Mark::Shoulder, false), rsho = lm.Get(Mark::Shoulder, true);
+  FrameSource& back = map.Frames[1];
+  std::vector<std::string> thoraxPoints;
+  if (!c7.empty() && !t10.empty() && !clav.empty() && !strn.empty())
+  {
+    back.Type = FrameSource::Points;
+    back.Primary = { 1, { t10, strn }, { c7, clav } };
+    back.Secondary = { 2, { c7, t10 }, { clav, strn } };
+    thoraxPoints = { c7, t10, clav, strn };
+    map.FrameNotes[1] = "from " + JoinNames(thoraxPoints) + " (Plug-in-Gait thorax)";
+  }
+  else if (!clav.empty() && !strn.empty() && (!c7.empty() || !t10.empty()))
+  {
+    const std::vector<std::string> post = Present(lm, { Mark::C7, Mark::T10 });
+    back.Type = FrameSource::Points;
+    back.Primary = { 1, { strn }, { clav } };
+    back.Secondary = { 2, post, { clav, strn } };
+    thoraxPoints = { clav, strn };
+    thoraxPoints.insert(thoraxPoints.end(), post.begin(), post.end());
+    map.FrameNotes[1] = "y along the sternum " + strn + " -> " + clav + ", z from " +
+      JoinNames(post) + " forward";
+  }
+  else if (!c7.empty() && !t10.empty() && (!clav.empty() || !strn.empty()))
+  {
+    const std::vector<std::string> ant = Present(lm, { Mark::Clav, Mark::Strn });
+    back.Type = FrameSource::Points;
+    back.Primary = { 1, { t10 }, { c7 } };
+    back.Secondary = { 2, { c7, t10 }, ant };
+    thoraxPoints = { c7, t10 };
+    thoraxPoints.insert(thoraxPoints.end(), ant.begin(), ant.end());
+    map.FrameNotes[1] =
+      "y along the spine " + t10 + " -> " + c7 + ", z forward to " + JoinNames(ant);
+  }
+  else if (!lsho.empty() && !rsho.empty() && !pelvisPoints.empty())
+  {
+    back = ShouldersOverPelvisFrame(pelvisPoints, { lsho, rsho }, { rsho }, { lsho });
+    thoraxPoints = { lsho, rsho };
+    map.FrameNotes[1] = "from the shoulders over the pelvis (y mid-pelvis -> mid-" + lsho + "+" +
+      rsho + ", x " + rsho + " -> " + lsho + "; no C7/T10/CLAV/STRN set)";
+  }
+  else if (!lsho.empty() && !rsho.empty())
+  {
+    back = LevelFrame({ rsho }, { lsho });
+    thoraxPoints = { lsho, rsho };
+    map.FrameNotes[1] = "from " + rsho + " -> " + lsho + ", levelled (no trunk markers)";
+  }
+  else
+  {
+    map.FrameNotes[1] = "missing (needs C7, T10, CLAV, STRN (tried " + lm.TriedText(Mark::C7) +
+      ", ...) or two shoulder markers)";
+  }
+  if (!thoraxPoints.empty())
+  {
+    map.Positions[RoleIndex(Role::Back)] = PointsOf(thoraxPoints);
+    note(Role::Back, "centroid of " + JoinNames(thoraxPoints));
+  }
+  else
+  {
+    note(Role::Back, map.FrameNotes[1]);
+  }
+  if (!lm.HeadNames.empty())
+  {
+    map.Positions[RoleIndex(Role::Head)] = PointsOf(lm.HeadNames);
+    note(Role::Head, "centroid of " + JoinNames(lm.HeadNames));
+  }
+  else
+  {
+    note(Role::Head, "missing (no head marker)");
+  }
+
+  // ----- limbs -----
+  for (bool right : { true, false })
+  {
+    auto role = [&](Role left) { return right ? Mirror(left) : left; };
+    // Shoulder: a joint centre, else the acromion / shoulder marker moved down the thorax y.
+    const std::string sjc = lm.Get(Mark::SJC, right);
+    const std::string sho = right ? rsho : lsho;
+    if (!sjc.empty())
+    {
+      map.Positions[RoleIndex(role(Role::LeftShoulder))] = PointsOf({ sjc });
+      note(role(Role::LeftShoulder), sjc + " (a joint centre computed upstream)");
+    }
+    else if (!sho.empty() && back.Type != FrameSource::None)
+    {
+      map.Positions[RoleIndex(role(Role::LeftShoulder))] =
+        PointsOf({ sho }, Eigen::Vector3d(0.0, -settings.ShoulderOffset, 0.0), "Back");
+      note(role(Role::LeftShoulder),
+        sho + " moved " + std::to_string(settings.ShoulderOffset).substr(0, 4) +
+          " m down the thorax y axis");
+    }
+    else
+    {
+      note(role(Role::LeftShoulder),
+        sho.empty() ? "missing (no shoulder marker: tried " +
+            lm.TriedText(Mark::Shoulder, right) + ")"
+                    : "missing (the thorax frame is missing, see Back)");
+    }
+    // Joints as the mid-point of two landmarks, or one of them, or a joint centre.
+    auto joint = [&](Role left, Mark jc, Mark lat, Mark med, Mark single, const char* what)
+    {
+      const Role rr = role(left);
+      const std::string c = lm.Get(jc, right);
+      const std::string l = lm.Get(lat, right);
+      const std::string m = lm.Get(med, right);
+      const std::string s = single == Mark::Count ? std::string() : lm.Get(single, right);
+      if (!c.empty())
+      {
+        map.Positions[RoleIndex(rr)] = PointsOf({ c });
+        note(rr, c + " (a joint centre computed upstream)");
+      }
+      else if (!l.empty() && !m.empty())
+      {
+        map.Positions[RoleIndex(rr)] = Midpoint(l, m);
+        note(rr, "mid-point of " + l + " and " + m);
+      }
+      else if (!l.empty() || !m.empty())
+      {
+        const std::string one = l.empty() ? m : l;
+        map.Positions[RoleIndex(rr)] = PointsOf({ one });
+        note(rr, one + " (one " + what + " landmark: biased by its distance from the joint)");
+      }
+      else if (!s.empty())
+      {
+        map.Positions[RoleIndex(rr)] = PointsOf({ s });
+        note(rr, s + " (a single " + what + " marker)");
+      }
+      else
+      {
+        note(rr, std::string("missing (no ") + what + " marker: tried " +
+            lm.TriedText(lat, right) + ")");
+      }
+    };
+    joint(Role::LeftElbow, Mark::EJC, Mark::ElbowLat, Mark::ElbowMed, Mark::Count, "elbow");
+    joint(Role::LeftHand, Mark::WJC, Mark::WristRad, Mark::WristUln, Mark::Wrist, "wrist");
+    if (!map.HasRole(role(Role::LeftHand)) && lm.Has(Mark::Finger, right))
+    {
+      map.Positions[RoleIndex(role(Role::LeftHand))] = PointsOf({ lm.Get(Mark::Finger, right) });
+      note(role(Role::LeftHand), lm.Get(Mark::Finger, right) + " (a hand marker)");
+    }
+    joint(Role::LeftKnee, Mark::KJC, Mark::KneeLat, Mark::KneeMed, Mark::Count, "knee");
+    joint(Role::LeftFoot, Mark::AJC, Mark::AnkleLat, Mark::AnkleMed, Mark::Count, "ankle");
+    if (!map.HasRole(role(Role::LeftFoot)) && lm.Has(Mark::Heel, right))
+    {
+      const std::string heel = lm.Get(Mark::Heel, right);
+      map.Positions[RoleIndex(role(Role::LeftFoot))] = PointsOf({ heel });
+      note(role(Role::LeftFoot), heel + " (the heel: no ankle marker; about 5 cm below and "
+                                        "behind the ankle centre)");
+    }
+  }
+  return true;
+}
+} // namespace body
+} // namespace mocap
