@@ -210,6 +210,21 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
   if (best.first == 0)
   {
     map = BodyMap();
+    if (closestLacked == required.size())
+    {
+      // Nothing at all: name a few of the take's labels rather than every map's every role.
+      std::string some;
+      for (std::size_t i = 0; i < jointNames.size() && i < 6; ++i)
+      {
+        some += (i ? ", " : "") + jointNames[i];
+      }
+      error = "no body map matches: missing every role (no built-in map - sensor rig, IMUs, "
+              "skeletons, " +
+        std::to_string(MarkerSetNames().size()) +
+        " marker sets - knows a joint or marker name of this take: " + some +
+        (jointNames.size() > 6 ? ", ..." : "") + "; give a user body map)";
+      return false;
+    }
     error = "no body map matches: " + closest;
     return false;
   }

@@ -279,6 +279,18 @@ MOCAPVTKFILTERSBODY_EXPORT bool EvaluateBodyMap(const TakeView& view, const Body
   vtkIdType firstFrame = 0, vtkIdType numberOfFrames = -1);
 
 /**
+ * The take's up direction as its body shows it: the signed world axis closest to the mean
+ * vector from the feet (else knees, else hips) to the head (else back, else waist) over up to
+ * 256 frames spread over the take, when that mean vector is within 45 degrees of the axis.
+ * Returns true and sets `up` when that axis differs from `declared` (a TRC says nothing of its
+ * up axis and is read as Y up, but OpenSim's exports of lab C3D files are often Z up); false
+ * (and `up` = `declared`) when it agrees or the body cannot tell (no such roles, or a body
+ * lying down). `map` must have its rest-pose alignments resolved.
+ */
+MOCAPVTKFILTERSBODY_EXPORT bool InferUp(const TakeView& view, const BodyMap& map,
+  double metresPerUnit, const Eigen::Vector3d& declared, Eigen::Vector3d& up);
+
+/**
  * The body as a skeleton rooted at the waist: the parent role of `role` (-1 for the Waist).
  * Back, RightHip, LeftHip -> Waist; Head, RightShoulder, LeftShoulder -> Back; Elbow ->
  * Shoulder; Hand -> Elbow; Knee -> Hip; Foot -> Knee (the same side).

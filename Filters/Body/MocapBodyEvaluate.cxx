@@ -571,6 +571,78 @@ namespace mocap
 {
 namespace body
 {
+bool InferUp(const TakeView& view, const BodyMap& map, double metresPerUnit,
+  const Eigen::Vector3d& declared, Eigen::Vector3d& up)
+{
+  up = declared;
+  const vtkIdType frames = view.Frames();
+  if (frames < 1 || !map.Up.isZero())
+  {
+    return false;
+  }
+  const Role lowers[][2] = { { Role::LeftFoot, Role::RightFoot },
+    { Role::LeftKnee, Role::RightKnee }, { Role::LeftHip, Role::RightHip } };
+  const Role uppers[] = { Role::Head, Role::Back, Role::Waist };
+  const vtkIdType step = std::max<vtkIdType>(1, frames / 256);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  BodyPose pose;
+  std::string error;
+  for (vtkIdType f = 0; f < frames; f += step)
+  {
+    if (!EvaluateBodyMap(view, map, metresPerUnit, declared, pose, error, f, 1))
+    {
+      return false;
+    }
+    auto at = [&](Role r, Eigen::Vector3d& p) {
+      const double* q = pose.Position(0, r);
+      p = Eigen::Vector3d(q[0], q[1], q[2]);
+      return p.allFinite();
+    };
+    Eigen::Vector3d top, a, b;
+    bool haveTop = false;
+    for (Role r : uppers)
+    {
+      if (!haveTop && at(r, top))
+      {
+        haveTop = true;
+      }
+    }
+    for (const auto& pair : lowers)
+    {
+      if (haveTop && at(pair[0], a) && at(pair[1], b))
+      {
+        const Eigen::Vector3d v = top - 0.5 * (a + b);
+        if (v.norm() > 0.0)
+        {
+          sum += v.normalized();
+          ++count;
+        }
+        break;
+      }
+    }
+  }
+  if (count == 0 || !(sum.norm() > 0.0))
+  {
+    return false;
+  }
+  const Eigen::Vector3d mean = sum.normalized();
+  Eigen::Index axis = 0;
+  mean.cwiseAbs().maxCoeff(&axis);
+  if (std::abs(mean[axis]) < std::cos(M_PI / 4))
+  {
+    return false;
+  }
+  Eigen::Vector3d found = Eigen::Vector3d::Zero();
+  found[axis] = mean[axis] > 0.0 ? 1.0 : -1.0;
+  if ((found - declared).norm() < 1e-9)
+  {
+    return false;
+  }
+  up = found;
+  return true;
+}
+
 int RoleParent(Role role)
 {
   switch (role)

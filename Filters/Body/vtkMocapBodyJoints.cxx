@@ -11,6 +11,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -69,30 +70,25 @@ void vtkMocapBodyJoints::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 int vtkMocapBodyJoints::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (!this->Superclass::RequestInformation(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkMocapTake::NUMBER_OF_JOINTS()))
+  {
+    outInfo->Set(vtkMocapTake::NUMBER_OF_JOINTS(), mocap::body::RoleCount);
+  }
   return 1;
 }
 
-int vtkMocapBodyJoints::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMocapBodyJoints::RequestTake(vtkPolyData* take, const mocap::TakeView& view,
+  vtkPolyData* output, vtkInformationVector**, vtkInformationVector*)
 {
   using namespace mocap::body;
-  vtkPolyData* take = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!take || !output)
-  {
-    vtkErrorMacro("vtkMocapBodyJoints needs a take (vtkPolyData) on its input");
-    return 0;
-  }
-  output->Initialize();
-  mocap::TakeView view;
   std::string error;
-  if (!view.Bind(take, error))
-  {
-    vtkErrorMacro("input is not a take: " << error);
-    return 0;
-  }
   vtkSmartPointer<vtkMocapBodyMap> bodyMap = this->BodyMap;
   if (!bodyMap)
   {
@@ -104,13 +100,36 @@ int vtkMocapBodyJoints::RequestData(
     all.push_back(static_cast<Role>(r));
   }
   mocap::body::BodyMap map;
-  const Eigen::Vector3d up = UpVector(vtkMocapTake::GetUpAxis(take));
-  if (!bodyMap->Resolve(view, all, map, error) ||
-    !ResolveRestPoseAlignments(view, map, up, error))
+  if (!bodyMap->Resolve(view, all, map, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
+  // The map's up (OpenSense: Z), else the take's, unless its body stands along another axis.
+  Eigen::Vector3d up =
+    map.Up.isZero() ? UpVector(vtkMocapTake::GetUpAxis(take)) : Eigen::Vector3d(map.Up);
+  mocap::body::BodyMap resolved = map;
+  Eigen::Vector3d inferred;
+  if (!ResolveRestPoseAlignments(view, resolved, up, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (InferUp(view, resolved, MetresPerUnit(vtkMocapTake::GetUnits(take)), up, inferred))
+  {
+    vtkWarningMacro("the take's UpAxis is " << vtkMocapTake::GetUpAxis(take)
+                                            << " but its body stands along another axis: using ("
+                                            << inferred.x() << ", " << inferred.y() << ", "
+                                            << inferred.z() << ") as up");
+    up = inferred;
+    resolved = map;
+    if (!ResolveRestPoseAlignments(view, resolved, up, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+  }
+  map = resolved;
   const auto missing = MissingRoles(map, all);
   std::vector<Role> lacking;
   for (Role r : missing)
@@ -157,7 +176,10 @@ int vtkMocapBodyJoints::RequestData(
   vtkMocapTake::SetFrameRate(output, view.FrameRate());
   vtkMocapTake::SetStartTime(output, view.StartTime());
   vtkMocapTake::SetUnits(output, vtkMocapTake::GetUnits(take));
-  vtkMocapTake::SetUpAxis(output, vtkMocapTake::GetUpAxis(take));
+  // The up the joints were computed with: the take's, or the one its body shows.
+  Eigen::Index axis = 0;
+  up.cwiseAbs().maxCoeff(&axis);
+  vtkMocapTake::SetUpAxis(output, std::string(up[axis] < 0.0 ? "-" : "") + "XYZ"[axis]);
   vtkFieldData* in = take->GetFieldData();
   for (const char* name : { mocap::arrays::SourceFormat, mocap::arrays::SourceFile })
   {

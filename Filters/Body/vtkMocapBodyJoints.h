@@ -2,8 +2,9 @@
  * @class   vtkMocapBodyJoints
  * @brief   The body as a take: any recognised take becomes a take of the body model's 15 roles.
  *
- * What goes in: a take (vtkPolyData, see vtkMocapTake) that a body map (vtkMocapBodyMap) can
- * cast: a sensor rig, a marker set, a BVH skeleton.
+ * A take filter (vtkMocapTakeFilter, Documentation/TakeFilters.md). What goes in: a take
+ * (vtkPolyData, see vtkMocapTake) that a body map (vtkMocapBodyMap) can cast: a sensor rig, a
+ * marker set, an OpenSense IMU take, a BVH skeleton.
  *
  * What comes out: a take of the same frames, rate, start time, units and up axis with 15
  * joints in the order of mocap::body::Role: Waist, Back, Head, RightShoulder, LeftShoulder,
@@ -34,15 +35,15 @@
 #define vtkMocapBodyJoints_h
 
 #include "MocapVTKFiltersBodyModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMocapTakeFilter.h"
 
 class vtkMocapBodyMap;
 
-class MOCAPVTKFILTERSBODY_EXPORT vtkMocapBodyJoints : public vtkPolyDataAlgorithm
+class MOCAPVTKFILTERSBODY_EXPORT vtkMocapBodyJoints : public vtkMocapTakeFilter
 {
 public:
   static vtkMocapBodyJoints* New();
-  vtkTypeMacro(vtkMocapBodyJoints, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMocapBodyJoints, vtkMocapTakeFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -57,8 +58,10 @@ protected:
   vtkMocapBodyJoints();
   ~vtkMocapBodyJoints() override;
 
+  /// The base's information keys, with NUMBER_OF_JOINTS 15 (the frames do not change).
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestTake(vtkPolyData* input, const mocap::TakeView& view, vtkPolyData* output,
+    vtkInformationVector**, vtkInformationVector*) override;
 
   vtkMocapBodyMap* BodyMap = nullptr;
 

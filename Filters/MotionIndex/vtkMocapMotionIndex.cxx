@@ -69,7 +69,45 @@ bool ParseRows(const char* text, std::vector<mocap::index::Feature>& rows, std::
   }
   return true;
 }
+const char* AxisName(const Eigen::Vector3d& v)
+{
+  static const char* names[] = { "-X", "+X", "-Y", "+Y", "-Z", "+Z" };
+  Eigen::Index axis = 0;
+  v.cwiseAbs().maxCoeff(&axis);
+  return names[2 * axis + (v[axis] > 0.0 ? 1 : 0)];
+}
 } // namespace
+
+bool vtkMocapMotionIndex::ResolveUp(const mocap::TakeView& view, vtkPolyData* take,
+  mocap::body::BodyMap& map, Eigen::Vector3d& up, std::string& error, bool warn)
+{
+  const double metresPerUnit = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
+  up = map.Up.isZero() ? mocap::body::UpVector(vtkMocapTake::GetUpAxis(take))
+                       : Eigen::Vector3d(map.Up.normalized());
+  mocap::body::BodyMap resolved = map;
+  if (!mocap::body::ResolveRestPoseAlignments(view, resolved, up, error))
+  {
+    return false;
+  }
+  Eigen::Vector3d inferred;
+  if (mocap::body::InferUp(view, resolved, metresPerUnit, up, inferred))
+  {
+    if (warn)
+    {
+      vtkWarningMacro("the take's UpAxis is " << AxisName(up) << " but its body stands along "
+                                              << AxisName(inferred) << ": using "
+                                              << AxisName(inferred) << " as up");
+    }
+    up = inferred;
+    resolved = map;
+    if (!mocap::body::ResolveRestPoseAlignments(view, resolved, up, error))
+    {
+      return false;
+    }
+  }
+  map = resolved;
+  return true;
+}
 
 vtkMocapMotionIndex::vtkMocapMotionIndex()
 {
@@ -143,9 +181,9 @@ std::string vtkMocapMotionIndex::Explain(vtkPolyData* take)
     bodyMap = vtkSmartPointer<vtkMocapBodyMap>::New();
   }
   mocap::body::BodyMap map;
-  const Eigen::Vector3d up = mocap::body::UpVector(vtkMocapTake::GetUpAxis(take));
+  Eigen::Vector3d up;
   if (!bodyMap->Resolve(view, mocap::index::RequiredRoles(rows), map, error) ||
-    !mocap::body::ResolveRestPoseAlignments(view, map, up, error))
+    !this->ResolveUp(view, take, map, up, error, false))
   {
     return error + "\n";
   }
@@ -187,7 +225,8 @@ int vtkMocapMotionIndex::RequestInformation(
   double rate = 0.0, start = 0.0;
   if (!this->TakeShape(inputVector[0]->GetInformationObject(0), frames, rate, start))
   {
-    // The producer publishes no shape: the data must exist to know the image's extent.
+    // The producer publishes no shape (a take given with SetInputData, or a source outside
+    // the project): only its data says the image's extent.
     if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
     {
       producer->Update(this->GetInputConnection(0, 0)->GetIndex());
@@ -208,9 +247,11 @@ int vtkMocapMotionIndex::RequestInformation(
   return 1;
 }
 
-bool vtkMocapMotionIndex::TakeShape(vtkInformation*, vtkIdType&, double&, double&)
+bool vtkMocapMotionIndex::TakeShape(
+  vtkInformation* inInfo, vtkIdType& frames, double& rate, double& start)
 {
-  return false;
+  int joints = 0;
+  return vtkMocapTake::GetTakeInformation(inInfo, frames, joints, rate, start);
 }
 
 int vtkMocapMotionIndex::RequestUpdateExtent(
@@ -272,8 +313,10 @@ int vtkMocapMotionIndex::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const Eigen::Vector3d up = mocap::body::UpVector(vtkMocapTake::GetUpAxis(take));
-  if (!mocap::body::ResolveRestPoseAlignments(view, map, up, error))
+  // The map's world up where it fixes one (OpenSense IMUs: Z), else the take's UpAxis, unless
+  // the body stands along another axis (a Z-up lab file read as a Y-up TRC).
+  Eigen::Vector3d up;
+  if (!this->ResolveUp(view, take, map, up, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -314,8 +357,7 @@ int vtkMocapMotionIndex::RequestData(
                                 << " are missing (grey): " << missingWhy);
   }
   this->UpdateProgress(0.2);
-
-  const double metresPerUnit = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
+ = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
   const vtkIdType frames = view.Frames();
   const int R = static_cast<int>(rows.size());
   output->SetExtent(0, static_cast<int>(frames) - 1, 0, R - 1, 0, 0);
@@ -335,6 +377,7 @@ int vtkMocapMotionIndex::RequestData(
     vtkErrorMacro("cannot allocate a motion index of " << frames << " x " << R);
     return 0;
   }
+  const double metresPerUnit = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
   const double upv[3] = { up.x(), up.y(), up.z() };
   // Blocks of frames keep the role positions and frames in cache (a whole hour of them would be
   // a quarter of a gigabyte).

@@ -30,6 +30,10 @@
 #ifndef vtkMocapMotionIndex_h
 #define vtkMocapMotionIndex_h
 
+#ifndef __VTK_WRAP__
+#include "MocapBody.h" // for mocap::body::BodyMap, Eigen
+#endif
+
 #include "MocapVTKFiltersMotionIndexModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
@@ -38,6 +42,12 @@
 
 class vtkMocapBodyMap;
 class vtkPolyData;
+#ifndef __VTK_WRAP__
+namespace mocap
+{
+class TakeView;
+}
+#endif
 
 class MOCAPVTKFILTERSMOTIONINDEX_EXPORT vtkMocapMotionIndex : public vtkImageAlgorithm
 {
@@ -96,6 +106,13 @@ protected:
   /// The take's frame count, rate and start from the producer's information keys; false when
   /// the producer publishes none.
   bool TakeShape(vtkInformation* inInfo, vtkIdType& frames, double& rate, double& start);
+
+#ifndef __VTK_WRAP__
+  /// The up direction the index uses (the map's, the take's, or the one its body shows, with a
+  /// warning when `warn`), and `map` with its rest-pose alignments resolved for it.
+  bool ResolveUp(const mocap::TakeView& view, vtkPolyData* take, mocap::body::BodyMap& map,
+    Eigen::Vector3d& up, std::string& error, bool warn = true);
+#endif
 
   int PlaneNormal = X;
   char* Rows = nullptr;

@@ -163,7 +163,8 @@ TEST(Body, APartialBodyIsMappedAndSaysWhatItLacks)
   // Nothing at all: an error naming the closest map.
   EXPECT_FALSE(ChooseBuiltinMap({ "a", "b" }, false, IndexRoles(), SensorRigOffsets(),
     MarkerSetSettings(), map, error));
-  EXPECT_EQ(error.rfind("no body map matches: missing Waist, Back", 0), 0u) << error;
+  EXPECT_EQ(error.rfind("no body map matches: missing every role", 0), 0u) << error;
+  EXPECT_NE(error.find("this take: a, b;"), std::string::npos) << error;
 }
 
 TEST(Body, SensorRigShouldersAndHipsAreOffsetsInTheTrunkSensorFrames)
