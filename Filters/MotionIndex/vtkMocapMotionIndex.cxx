@@ -357,7 +357,6 @@ int vtkMocapMotionIndex::RequestData(
                                 << " are missing (grey): " << missingWhy);
   }
   this->UpdateProgress(0.2);
- = mocap::body::MetresPerUnit(vtkMocapTake::GetUnits(take));
   const vtkIdType frames = view.Frames();
   const int R = static_cast<int>(rows.size());
   output->SetExtent(0, static_cast<int>(frames) - 1, 0, R - 1, 0, 0);
