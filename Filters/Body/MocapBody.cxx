@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <tuple>
 
 namespace mocap
 {
@@ -181,9 +182,12 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
   const std::vector<Role>& required, const SensorRigOffsets& rig,
   const MarkerSetSettings& markers, BodyMap& map, std::string& error)
 {
-  // Score: the roles of `required` given, then (between marker sets that give the same roles
-  // through shared spellings) how many of the set's own names the take has.
-  std::pair<std::size_t, int> best{ 0, -1 };
+  // Score: the roles of `required` given; then a skeleton, rig or IMU map before a marker set
+  // (a skeleton's "LeftShoulder" or "LHipJoint" also reads as a marker name); then, between
+  // marker sets that give the same roles through shared spellings, how many of the set's own
+  // names the take has.
+  const auto markerSets = MarkerSetNames();
+  std::tuple<std::size_t, int, int> best{ 0, -1, -1 };
   BodyMap chosen;
   std::string closest;
   std::size_t closestLacked = required.size() + 1;
@@ -194,10 +198,12 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
     MakeBuiltinMap(name, jointNames, hasOrientation, rig, markers, candidate, why);
     const auto lacked = MissingRoles(candidate, required);
     const std::size_t given = required.size() - lacked.size();
-    const int vote = MarkerSetVote(name, jointNames);
-    if (given > 0 && std::make_pair(given, vote) > best)
+    const bool markerSet =
+      std::find(markerSets.begin(), markerSets.end(), name) != markerSets.end();
+    const auto score = std::make_tuple(given, markerSet ? 0 : 1, MarkerSetVote(name, jointNames));
+    if (given > 0 && score > best)
     {
-      best = { given, vote };
+      best = score;
       chosen = candidate;
     }
     if (lacked.size() < closestLacked)
@@ -207,7 +213,7 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
         MissingText(candidate, lacked) + ")";
     }
   }
-  if (best.first == 0)
+  if (std::get<0>(best) == 0)
   {
     map = BodyMap();
     if (closestLacked == required.size())
