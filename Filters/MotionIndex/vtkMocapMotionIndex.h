@@ -30,10 +30,24 @@
 #ifndef vtkMocapMotionIndex_h
 #define vtkMocapMotionIndex_h
 
+#ifndef __VTK_WRAP__
+#include "MocapBody.h" // for mocap::body::BodyMap, Eigen
+#endif
+
 #include "MocapVTKFiltersMotionIndexModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <string> // for Explain
+#include <vector> // for ParsedRows
+
 class vtkMocapBodyMap;
+class vtkPolyData;
+#ifndef __VTK_WRAP__
+namespace mocap
+{
+class TakeView;
+}
+#endif
 
 class MOCAPVTKFILTERSMOTIONINDEX_EXPORT vtkMocapMotionIndex : public vtkImageAlgorithm
 {
@@ -72,6 +86,14 @@ public:
 
   vtkMTimeType GetMTime() override;
 
+  /**
+   * What the index would do with `take`, in words (mocap-index --explain): the body map chosen
+   * and, per role, where it comes from or why it is missing (mocap::body::ExplainBodyMap);
+   * then each requested row, "ok" or why it is missing. The row names printed are those Rows
+   * accepts.
+   */
+  std::string Explain(vtkPolyData* take);
+
 protected:
   vtkMocapMotionIndex();
   ~vtkMocapMotionIndex() override;
@@ -81,11 +103,23 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// The take's frame count, rate and start from the producer's information keys; false when
+  /// the producer publishes none.
+  bool TakeShape(vtkInformation* inInfo, vtkIdType& frames, double& rate, double& start);
+
+#ifndef __VTK_WRAP__
+  /// The up direction the index uses (the map's, the take's, or the one its body shows, with a
+  /// warning when `warn`), and `map` with its rest-pose alignments resolved for it.
+  bool ResolveUp(const mocap::TakeView& view, vtkPolyData* take, mocap::body::BodyMap& map,
+    Eigen::Vector3d& up, std::string& error, bool warn = true);
+#endif
+
   int PlaneNormal = X;
   char* Rows = nullptr;
   vtkMocapBodyMap* BodyMap = nullptr;
 
 private:
+  std::vector<int> ParsedRows; // Rows as mocap::index::Feature, parsed in RequestInformation
   vtkMocapMotionIndex(const vtkMocapMotionIndex&) = delete;
   void operator=(const vtkMocapMotionIndex&) = delete;
 };
