@@ -6,6 +6,7 @@
 #include "MocapDatabase.h"
 #include "MocapTakeIO.h"
 #include "vtkMocapBatch.h"
+#include "vtkMocapGapFill.h"
 #include "vtkMocapHDF5Reader.h"
 #include "vtkMocapIndexStrip.h"
 #include "vtkMocapMotionIndex.h"
@@ -344,7 +345,8 @@ int main(int argc, char** argv)
   batch->add_option("SOURCE", dbPath, "a database folder, a folder of take files, or a file")
     ->required();
   batch->add_option("ACTION", action,
-         "index, features, figure (mocap-figure's PNG), convert:EXT (h5, c3d, trc, csv, bvh)")
+         "index, features, fill (gaps filled, as .h5), figure (mocap-figure's PNG), "
+         "convert:EXT (h5, c3d, trc, csv, bvh)")
     ->required();
   batch->add_option("OUTDIR", outdir, "where the outputs go")->required();
   batch->add_option("--threads", threads, "threads per process (default 1)")
@@ -667,10 +669,11 @@ int main(int argc, char** argv)
           throw UsageError("convert:" + extension + ": not a writable format");
         }
       }
-      else if (action != "index" && action != "features" && action != "figure")
+      else if (action != "index" && action != "features" && action != "figure" &&
+        action != "fill")
       {
-        throw UsageError("ACTION must be index, features, figure or convert:EXT, not '" +
-          action + "' (fill comes with the gap-fill library)");
+        throw UsageError(
+          "ACTION must be index, features, fill, figure or convert:EXT, not '" + action + "'");
       }
       mocap::db::Database db;
       std::vector<BatchSource> sources;
@@ -693,6 +696,10 @@ int main(int argc, char** argv)
         if (!fs::exists(dbPath, ec))
         {
           throw InputError(dbPath + ": no such database, folder or file");
+        }
+        if (!expression.empty())
+        {
+          throw UsageError("--where needs a database; " + dbPath + " is not one");
         }
         std::set<std::string> used;
         for (const std::string& path : TakeFiles(dbPath))
@@ -792,6 +799,26 @@ int main(int argc, char** argv)
             return false;
           }
           return true;
+        }
+        if (kind == "fill")
+        {
+          // vtkMocapGapFill's defaults (Auto method, seed 1: the same take fills the same way).
+          vtkNew<vtkMocapGapFill> fill;
+          fill->SetInputData(loaded.Take);
+          mocap::app::ClearVTKError();
+          fill->Update();
+          vtkPolyData* filled = fill->GetOutput();
+          if (!filled || filled->GetNumberOfPoints() != loaded.Take->GetNumberOfPoints())
+          {
+            err = "gap fill failed: " + mocap::app::LastVTKError();
+            return false;
+          }
+          mocap::app::LoadedTake result = loaded;
+          result.Take = vtkSmartPointer<vtkPolyData>::New();
+          result.Take->ShallowCopy(filled);
+          out = safe + ".h5";
+          std::lock_guard<std::mutex> guard(HDF5Lock);
+          return mocap::app::WriteTake(result, (fs::path(outdir) / out).string(), err);
         }
         out = safe + "." + extension;
         std::lock_guard<std::mutex> guard(HDF5Lock);

@@ -233,7 +233,7 @@ class Batch(unittest.TestCase):
         return subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=MPI_ENV)
 
     def test_mpi_runs_are_byte_identical_to_the_serial_run(self):
-        for action in ("convert:h5", "index"):
+        for action in ("convert:h5", "index", "fill"):
             with self.subTest(action=action):
                 serial = os.path.join(self.tmp, "serial-" + action.replace(":", "-"))
                 r = self.batch(action, serial)
