@@ -18,8 +18,11 @@ SOURCE = os.environ["MOCAP_SOURCE_DIR"]
 CORPUS = os.environ.get("MOCAP_DATA_DIR", "")
 SAMPLE = os.path.join(SOURCE, "Data", "01_01.bvh")
 DB = os.path.join(BIN, "mocap-db")
+# hwloc (inside OpenMPI) probes the X display for GPUs; when another test's X server goes away
+# meanwhile, Xlib ends the rank ("X connection to :2 broken"). The batch needs no display.
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
+               OMPI_MCA_rmaps_base_oversubscribe="1", HWLOC_COMPONENTS="-gl")
+MPI_ENV.pop("DISPLAY", None)
 
 
 def run(*args, timeout=300):
