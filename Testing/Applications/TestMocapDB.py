@@ -18,8 +18,11 @@ SOURCE = os.environ["MOCAP_SOURCE_DIR"]
 CORPUS = os.environ.get("MOCAP_DATA_DIR", "")
 SAMPLE = os.path.join(SOURCE, "Data", "01_01.bvh")
 DB = os.path.join(BIN, "mocap-db")
+# hwloc (inside OpenMPI) probes the X display for GPUs; when another test's X server goes away
+# meanwhile, Xlib ends the rank ("X connection to :2 broken"). The batch needs no display.
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
+               OMPI_MCA_rmaps_base_oversubscribe="1", HWLOC_COMPONENTS="-gl")
+MPI_ENV.pop("DISPLAY", None)
 
 
 def run(*args, timeout=300):
@@ -233,7 +236,7 @@ class Batch(unittest.TestCase):
         return subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=MPI_ENV)
 
     def test_mpi_runs_are_byte_identical_to_the_serial_run(self):
-        for action in ("convert:h5", "index"):
+        for action in ("convert:h5", "index", "fill"):
             with self.subTest(action=action):
                 serial = os.path.join(self.tmp, "serial-" + action.replace(":", "-"))
                 r = self.batch(action, serial)
