@@ -332,57 +332,6 @@ FrameRange SeamWindow(long long seam, long long half, long long frames)
   return w;
 }
 
-void InterimLinearSeamBlend(double* positions, double* orientations, std::uint8_t* valid,
-                            long long frames, int joints, const FrameRange& window)
-{
-  if (window.Count() <= 0 || window.Begin < 1 || window.End >= frames + 0 ||
-      window.End > frames - 1)
-  {
-    return;
-  }
-  const long long a = window.Begin - 1, b = window.End;
-  const double span = static_cast<double>(b - a);
-  for (int j = 0; j < joints; ++j)
-  {
-    const long long ia = a * joints + j, ib = b * joints + j;
-    if (valid && (valid[ia] == 0 || valid[ib] == 0))
-    {
-      continue;
-    }
-    const Eigen::Map<const Eigen::Vector3d> pa(positions + 3 * ia), pb(positions + 3 * ib);
-    Eigen::Quaterniond qa, qb;
-    if (orientations)
-    {
-      qa = Eigen::Quaterniond(orientations[4 * ia], orientations[4 * ia + 1],
-                              orientations[4 * ia + 2], orientations[4 * ia + 3]);
-      qb = Eigen::Quaterniond(orientations[4 * ib], orientations[4 * ib + 1],
-                              orientations[4 * ib + 2], orientations[4 * ib + 3]);
-    }
-    for (long long f = window.Begin; f < window.End; ++f)
-    {
-      const double t = static_cast<double>(f - a) / span;
-      const long long i = f * joints + j;
-      Eigen::Map<Eigen::Vector3d>(positions + 3 * i) = (1.0 - t) * pa + t * pb;
-      if (orientations)
-      {
-        Eigen::Quaterniond q = Slerp(qa, qb, t);
-        if (q.w() < 0)
-        {
-          q.coeffs() = -q.coeffs();
-        }
-        orientations[4 * i] = q.w();
-        orientations[4 * i + 1] = q.x();
-        orientations[4 * i + 2] = q.y();
-        orientations[4 * i + 3] = q.z();
-      }
-      if (valid)
-      {
-        valid[i] = 2;
-      }
-    }
-  }
-}
-
 std::vector<double> FrameJumps(const double* positions, const std::uint8_t* valid, long long frames,
                                int joints)
 {

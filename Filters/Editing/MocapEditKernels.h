@@ -168,16 +168,6 @@ MOCAPVTKFILTERSEDITING_EXPORT std::vector<double> FrameJumps(const double* posit
                                                              const std::uint8_t* valid,
                                                              long long frames, int joints);
 
-/**
- * INTERIM seam blend, used only until the gap filler of Filters/Interpolation offers its
- * frame-range mode: over `window`, each joint's positions are interpolated linearly and its
- * orientations by slerp between the two anchor frames just outside the window, and marked
- * `Valid` 2. A joint missing at either anchor is left as it is. `orientations` may be null.
- */
-MOCAPVTKFILTERSEDITING_EXPORT void InterimLinearSeamBlend(double* positions, double* orientations,
-                                                          std::uint8_t* valid, long long frames,
-                                                          int joints, const FrameRange& window);
-
 /// The p-th percentile (0..100, nearest rank) of `values`; 0 for none.
 MOCAPVTKFILTERSEDITING_EXPORT double Percentile(std::vector<double> values, double p);
 } // namespace edit

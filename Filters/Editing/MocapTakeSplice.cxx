@@ -1,5 +1,6 @@
 #include "MocapTakeSplice.h"
 
+#include "MocapGapFill.h"
 #include "MocapTakeArrays.h"
 #include "MocapTakeView.h"
 #include "vtkMocapTake.h"
@@ -1063,8 +1064,30 @@ bool BlendSeam(vtkPolyData* take, const FrameRange& window, std::string& error)
   {
     return false;
   }
-  InterimLinearSeamBlend(v.Positions().data(), v.OrientationWXYZ(), v.Valid(), v.Frames(),
-                         v.Joints(), window);
+  // The project's gap filler (Filters/Interpolation) in its frame-range mode, linear with
+  // slerp. Its Bezier (alpha auto) and its segment-length restoration made the measured seams
+  // of 01_01 jump more than the take's own 99th-percentile step (Documentation/Editing.md).
+  mocap::interp::TakeArrays arrays;
+  arrays.Frames = v.Frames();
+  arrays.Joints = v.Joints();
+  arrays.Positions = v.Positions().data();
+  arrays.Orientations = v.OrientationWXYZ();
+  arrays.Valid = v.Valid();
+  arrays.Parents = v.Parents();
+  mocap::interp::Settings settings;
+  settings.FillMethod = mocap::interp::Method::Linear;
+  settings.RestoreLengths = false;
+  settings.CorrectOrientations = false;
+  settings.RangeFirst = window.Begin;
+  settings.RangeLast = window.End - 1;
+  settings.Threads = 1;
+  mocap::interp::Result result;
+  if (!mocap::interp::FillGaps(arrays, settings, result, error))
+  {
+    error = "the seam at frames " + std::to_string(window.Begin) + ":" +
+      std::to_string(window.End) + " could not be filled: " + error;
+    return false;
+  }
   take->GetPoints()->Modified();
   return true;
 }

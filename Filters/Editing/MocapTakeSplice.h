@@ -93,8 +93,8 @@ MOCAPVTKFILTERSEDITING_EXPORT bool IsPerFrameFieldArray(const std::string& name,
                                                         long long frames);
 
 /**
- * Re-interpolate `window` of `take` for all joints (Valid 2). Until the gap filler of
- * Filters/Interpolation has its frame-range mode this is InterimLinearSeamBlend.
+ * Re-interpolate `window` of `take` for all joints (Valid 2) with the gap filler of
+ * Filters/Interpolation in its frame-range mode (linear positions, slerp orientations).
  */
 MOCAPVTKFILTERSEDITING_EXPORT bool BlendSeam(vtkPolyData* take, const FrameRange& window,
                                              std::string& error);

@@ -135,10 +135,4 @@ TEST(MocapEditKernels, SeamWindowAndJumps)
   EXPECT_DOUBLE_EQ(jumps[5], 32.0);
   EXPECT_DOUBLE_EQ(Percentile(jumps, 50), 2.0);
 
-  // The interim blend over frames 3..6 makes the jump a straight line from frame 2 to 7.
-  InterimLinearSeamBlend(p.data(), nullptr, v.data(), F, 2, FrameRange{ 3, 7 });
-  jumps = FrameJumps(p.data(), v.data(), F, 2);
-  EXPECT_NEAR(jumps[5], (44.0 - 4.0) / 5.0, 1e-12); // joint 1: 4 at frame 2, 44 at frame 7
-  EXPECT_EQ(v[2 * 3], 2);
-  EXPECT_EQ(v[2 * 7], 1);
 }
