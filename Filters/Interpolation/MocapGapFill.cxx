@@ -33,6 +33,9 @@ constexpr int AutoTrials = 6;
 // Above 10 frames the spline must beat the others on the trials by this factor: a handful of
 // trials is noisy, and over the benchmark's takes PCA or rigid win at 20 frames and beyond.
 constexpr double AutoSplineHandicap = 1.25;
+// Up to 10 frames the others must beat the spline by this factor in squared error (the
+// benchmark: there the spline is within a few per cent of the best on most takes).
+constexpr double AutoShortHandicap = 1.5;
 // Gaps up to this many frames are left to the spline by Auto without trials (the benchmark
 // shows every method within a few per cent of it there).
 constexpr long long AutoShortGap = 4;
@@ -100,7 +103,10 @@ private:
              std::string& note) const;
   bool Pca(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
            std::string& note) const;
-  Method ChooseAuto(int j, long long first, long long last, std::string& note) const;
+  /// The method for a gap; when it is one that was already run on the gap (PCA, Rigid), its
+  /// fill is left in `out` and `filled` set.
+  Method ChooseAuto(int j, long long first, long long last, std::string& note,
+                    Eigen::Matrix3Xd& out, bool& filled) const;
   /// Joints other than j known on every frame of [a, b].
   std::vector<int> KnownThroughout(int j, long long a, long long b) const;
 
@@ -529,8 +535,10 @@ double Filler::FitAlpha(long long length) const
   return num / den;
 }
 
-Method Filler::ChooseAuto(int j, long long first, long long last, std::string& note) const
+Method Filler::ChooseAuto(int j, long long first, long long last, std::string& note,
+                          Eigen::Matrix3Xd& out, bool& filled) const
 {
+  filled = false;
   const long long length = last - first + 1;
   if (length <= AutoShortGap)
   {
@@ -538,15 +546,15 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   }
   const Method candidates[] = { Method::CubicSpline, Method::Pca, Method::Rigid };
   bool usable[3] = { true, true, true };
+  Eigen::Matrix3Xd real[3];
   {
-    // A method that cannot fill the real gap is no candidate.
-    Eigen::Matrix3Xd scratch(3, length);
+    // A method that cannot fill the real gap is no candidate; the fills are kept.
     Method used;
     std::string why;
     const Hidden none;
     for (int c = 1; c < 3; ++c)
     {
-      this->Fill(candidates[c], j, first, last, none, scratch, used, why);
+      this->Fill(candidates[c], j, first, last, none, real[c], used, why);
       usable[c] = used == candidates[c];
     }
   }
@@ -603,6 +611,8 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
     note = "no stretch of this joint to try methods on; chosen by gap length";
     if (length > 10 && usable[1])
     {
+      out = real[1];
+      filled = true;
       return Method::Pca;
     }
     return Method::CubicSpline;
@@ -611,6 +621,11 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   {
     sse[0] *= AutoSplineHandicap;
   }
+  else
+  {
+    sse[1] *= AutoShortHandicap;
+    sse[2] *= AutoShortHandicap;
+  }
   int best = 0;
   for (int c = 1; c < 3; ++c)
   {
@@ -618,6 +633,11 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
     {
       best = c;
     }
+  }
+  if (best > 0)
+  {
+    out = real[best];
+    filled = true;
   }
   return candidates[best];
 }
@@ -628,7 +648,13 @@ void Filler::Fill(Method method, int j, long long first, long long last, const H
   out.resize(3, last - first + 1);
   if (method == Method::Auto)
   {
-    method = this->ChooseAuto(j, first, last, note);
+    bool filled = false;
+    method = this->ChooseAuto(j, first, last, note, out, filled);
+    if (filled)
+    {
+      used = method;
+      return;
+    }
   }
   const bool context2 = this->TwoFramesContext(j, first, last, h);
   if (!context2 && method != Method::Linear)
