@@ -19,6 +19,14 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/CMake")
 
+# The ParaView plugin is a separate build of these sources against ParaView's own VTK, in the
+# chroot of ParaView/chroot/make-chroot.sh (Documentation/ParaView.md); it builds nothing else.
+option(MOCAP_PARAVIEW_PLUGIN "Build only the ParaView plugin (needs ParaView 5.11)" OFF)
+if (MOCAP_PARAVIEW_PLUGIN)
+  add_subdirectory(ParaView)
+  return ()
+endif ()
+
 option(MOCAP_WRAP_PYTHON "Wrap the modules for Python as the package mocapvtk" ON)
 option(MOCAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MOCAP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
@@ -92,6 +100,7 @@ if (BUILD_TESTING)
   add_subdirectory(Testing/Python)
   add_subdirectory(Testing/Applications)
   add_subdirectory(Testing/Downstream)
+  add_subdirectory(ParaView/Testing)
 endif ()
 
 include(CMakePackageConfigHelpers)

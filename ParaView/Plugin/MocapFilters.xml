@@ -1,0 +1,270 @@
+<ServerManagerConfiguration>
+  <!-- MocapVTK's filters, in the Filters menu's "Motion Capture" category. Whole-take filters
+       take a reader's Take output (port 1); the Skeleton filter makes any take animate. -->
+  <ProxyGroup name="mocap_internal_filters">
+    <Proxy name="MocapBodyMapCore" class="vtkMocapBodyMap">
+      <StringVectorProperty name="BuiltinName" command="SetBuiltinName" number_of_elements="1"
+        default_values="auto">
+        <StringListDomain name="list">
+          <String value="auto"/>
+          <String value="sensor-rig"/>
+          <String value="mixamo"/>
+          <String value="cmu"/>
+          <String value="biovision"/>
+          <String value="mocapbank"/>
+          <String value="plug-in-gait"/>
+        </StringListDomain>
+        <Documentation>The built-in body map: auto (default) picks the first that fits the
+          take's joint names.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="JSON" command="SetJSON" number_of_elements="1"
+        default_values="">
+        <Hints>
+          <Widget type="multi_line"/>
+        </Hints>
+        <Documentation>A user body map as JSON text (Documentation/MotionIndex.md); when not
+          empty it wins over BuiltinName. Empty by default.</Documentation>
+      </StringVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="MocapSkeleton" class="vtkMocapSkeleton" label="Skeleton At Time">
+      <Documentation
+        short_help="The take at the current time: joints as points, bones as lines; animates.">
+        The take at the animation time (the nearest frame): joints as points, one line per bone
+        from JointParents, point data Orientation, Valid, JointName, JointIndex, Side, Head.
+        Publishes the take's frame times as time steps; only this filter re-runs when the time
+        changes. The readers already end in it (their Skeleton output); use it after a take
+        filter.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A take (vtkPolyData): a reader's Take output or a take filter's
+          output.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="KeepMissingBones" command="SetKeepMissingBones"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the bones with a missing end (default off: a bone whose end is missing
+          at the current frame is left out).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The take's frame times (s).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapTrajectories" class="vtkMocapTrajectories" label="Trajectories">
+      <Documentation
+        short_help="The paths of chosen joints over a time window, as polylines split at gaps.">
+        One polyline per joint and run of frames where the joint is present (Valid != 0); point
+        data Time and Valid, cell data JointIndex and JointName.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A take (vtkPolyData): a reader's Take output or a take filter's
+          output.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Joints" command="SetJoints" number_of_elements="1"
+        default_values="">
+        <Documentation>Comma-separated joint names; "" (default) draws every joint. An unknown
+          name is an error.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="StartTime" command="SetStartTime"
+        number_of_elements="1" default_values="0">
+        <Documentation>Start of the time window (s, default 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EndTime" command="SetEndTime"
+        number_of_elements="1" default_values="-1">
+        <Documentation>End of the time window (s); below StartTime (default -1) the window is
+          the whole take.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapMotionIndex" class="vtkMocapMotionIndex" label="Motion Index">
+      <Documentation
+        short_help="The motion index of a take: feature angles, one row per body feature.">
+        An image of frames x rows: x is time (s), y the feature row (RightHand, LeftHand,
+        RightElbow, LeftElbow, Waist, RightKnee, LeftKnee, RightFoot, LeftFoot by default).
+        Point data Angle (degrees) and Colour (red positive, yellow zero, green negative; show
+        it with Map Scalars off); field data RowNames.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A take (vtkPolyData): a reader's Take output or a take filter's
+          output.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="PlaneNormal" command="SetPlaneNormal"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="X"/>
+          <Entry value="1" text="Y"/>
+          <Entry value="2" text="Z"/>
+        </EnumerationDomain>
+        <Documentation>The axis of the back (arms) or waist (legs) frame that is the normal of the
+          plane the angles are measured from: X (default, the yz-plane as in the paper), Y
+          (elevation) or Z (forward).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Rows" command="SetRows" number_of_elements="1"
+        default_values="">
+        <Documentation>Comma-separated row names in the order wanted; "" (default) gives all
+          nine rows in the paper's order.</Documentation>
+      </StringVectorProperty>
+      <SubProxy command="SetBodyMap">
+        <Proxy name="BodyMap" proxygroup="mocap_internal_filters" proxyname="MocapBodyMapCore"/>
+        <ExposedProperties>
+          <Property name="BuiltinName" exposed_name="BodyMap"/>
+          <Property name="JSON" exposed_name="BodyMapJSON" panel_visibility="advanced"/>
+        </ExposedProperties>
+      </SubProxy>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapIndexDerivative" class="vtkMocapIndexDerivative"
+      label="Motion Index Derivative">
+      <Documentation
+        short_help="Differentiates a motion index along time (velocity, then acceleration).">
+        PaperColour mode (Kihira and Saitoh): D = dR - dG from the index colours, stretched
+        per row with its extremes. Physical mode: the Savitzky-Golay derivative of the angles in
+        degrees/s (or degrees/s^2 when applied twice), coloured against a fixed scale.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>A motion index (Motion Index output) or a differentiated one.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Mode" command="SetMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="PaperColour"/>
+          <Entry value="1" text="Physical"/>
+        </EnumerationDomain>
+        <Documentation>PaperColour (default): the paper's colour differences; Physical:
+          derivatives of the angles.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingWindow" command="SetSmoothingWindow"
+        number_of_elements="1" default_values="0.125">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The Savitzky-Golay window in seconds (Physical mode; default
+          0.125).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="VelocityScale" command="SetVelocityScale"
+        number_of_elements="1" default_values="360">
+        <DoubleRangeDomain name="range" min="1e-09" max="1000000000000.0"/>
+        <Documentation>Angular velocity coloured full red or green (degrees/s, default
+          360).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AccelerationScale" command="SetAccelerationScale"
+        number_of_elements="1" default_values="7200">
+        <DoubleRangeDomain name="range" min="1e-09" max="1000000000000000.0"/>
+        <Documentation>Angular acceleration coloured full red or green (degrees/s^2, default
+          7200).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapIndexStrip" class="vtkMocapIndexStrip" label="Motion Index Strip">
+      <Documentation
+        short_help="Makes a motion index into a picture, rows of RowHeight pixels.">
+        The index (or a derivative) as an RGB picture ready for PNG: each row RowHeight pixels
+        tall, the first row (RightHand by default) at the top, optionally binned in time to
+        TargetWidth pixels.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>A motion index (Motion Index output) or a differentiated one.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="RowHeight" command="SetRowHeight"
+        number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="4096"/>
+        <Documentation>Pixels per row (default 8).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TargetWidth" command="SetTargetWidth"
+        number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="16777216"/>
+        <Documentation>Width in pixels to bin the frames into; 0 (default) keeps one pixel per
+          frame.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapKeyFrames" class="vtkMocapKeyFrames" label="Key Frames">
+      <Documentation
+        short_help="Picks the frames where the motion changes most, from a motion index.">
+        A table of key frames (Frame, Time, Score): local maxima of the summed, per-row normalised
+        angular acceleration, at least MinimumSpacing apart.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>A motion index (Motion Index output).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MinimumSpacing" command="SetMinimumSpacing"
+        number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0" max="1000000000.0"/>
+        <Documentation>Least time between two key frames (s, default 0.25).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Threshold" command="SetThreshold"
+        number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Least score as a fraction of the largest (default 0.25).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfKeyFrames" command="SetMaximumNumberOfKeyFrames"
+        number_of_elements="1" default_values="32">
+        <IntRangeDomain name="range" min="0" max="1073741824"/>
+        <Documentation>At most this many key frames (default 32; 0: no limit).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingWindow" command="SetSmoothingWindow"
+        number_of_elements="1" default_values="0.125">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The Savitzky-Golay window in seconds (default 0.125).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+        <View type="SpreadSheetView"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

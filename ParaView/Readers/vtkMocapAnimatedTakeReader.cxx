@@ -1,0 +1,167 @@
+#include "vtkMocapAnimatedTakeReader.h"
+
+#include "vtkDataObject.h"
+#include "vtkExecutive.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkMocapAnimatedTakeReader);
+
+vtkMocapAnimatedTakeReader::vtkMocapAnimatedTakeReader()
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(3);
+}
+
+vtkMocapAnimatedTakeReader::~vtkMocapAnimatedTakeReader()
+{
+  this->SetReader(nullptr);
+  this->SetSkeleton(nullptr);
+}
+
+void vtkMocapAnimatedTakeReader::SetReader(vtkAlgorithm* reader)
+{
+  if (reader == this->Reader)
+  {
+    return;
+  }
+  vtkAlgorithm* old = this->Reader;
+  this->Reader = reader;
+  if (reader)
+  {
+    reader->Register(this);
+  }
+  if (old)
+  {
+    old->UnRegister(this);
+  }
+  if (this->Skeleton)
+  {
+    this->Skeleton->SetInputConnection(reader ? reader->GetOutputPort(0) : nullptr);
+  }
+  this->Modified();
+}
+
+void vtkMocapAnimatedTakeReader::SetSkeleton(vtkAlgorithm* skeleton)
+{
+  if (skeleton == this->Skeleton)
+  {
+    return;
+  }
+  vtkAlgorithm* old = this->Skeleton;
+  this->Skeleton = skeleton;
+  if (skeleton)
+  {
+    skeleton->Register(this);
+    skeleton->SetInputConnection(this->Reader ? this->Reader->GetOutputPort(0) : nullptr);
+  }
+  if (old)
+  {
+    old->UnRegister(this);
+  }
+  this->Modified();
+}
+
+vtkMTimeType vtkMocapAnimatedTakeReader::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->Reader)
+  {
+    time = std::max(time, this->Reader->GetMTime());
+  }
+  if (this->Skeleton)
+  {
+    time = std::max(time, this->Skeleton->GetMTime());
+  }
+  return time;
+}
+
+int vtkMocapAnimatedTakeReader::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 2 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
+int vtkMocapAnimatedTakeReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->Reader || !this->Skeleton)
+  {
+    vtkErrorMacro("no " << (this->Reader ? "Skeleton" : "Reader") << " is set");
+    return 0;
+  }
+  // The file is read here, once (as a reader parses in RequestInformation), so that the
+  // Skeleton can take the frame times from the take even where the Reader publishes no take
+  // information keys; later time requests re-execute the Skeleton only.
+  if (!this->Reader->GetExecutive()->Update(0) ||
+    !this->Skeleton->GetExecutive()->UpdateInformation())
+  {
+    return 0;
+  }
+  vtkInformation* skeletonInfo = this->Skeleton->GetOutputInformation(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  outInfo->CopyEntry(skeletonInfo, vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->CopyEntry(skeletonInfo, vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  return 1;
+}
+
+int vtkMocapAnimatedTakeReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* skeleton = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* take = vtkPolyData::GetData(outputVector, 1);
+  vtkTable* analog = vtkTable::GetData(outputVector, 2);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+
+  int ok = 0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    ok = this->Skeleton->UpdateTimeStep(
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  }
+  else
+  {
+    ok = this->Skeleton->GetExecutive()->Update();
+  }
+  if (!ok)
+  {
+    return 0;
+  }
+  vtkDataObject* skeletonOut = this->Skeleton->GetOutputDataObject(0);
+  skeleton->ShallowCopy(skeletonOut);
+  if (skeletonOut->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    skeleton->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+      skeletonOut->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+  }
+  // The Skeleton's update brought the Reader up to date; its take and table are not re-read.
+  take->ShallowCopy(this->Reader->GetOutputDataObject(0));
+  if (this->Reader->GetNumberOfOutputPorts() > 1)
+  {
+    if (!this->Reader->GetExecutive()->Update(1))
+    {
+      return 0;
+    }
+    if (vtkTable* table = vtkTable::SafeDownCast(this->Reader->GetOutputDataObject(1)))
+    {
+      analog->ShallowCopy(table);
+    }
+  }
+  return 1;
+}
+
+void vtkMocapAnimatedTakeReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Reader: " << (this->Reader ? this->Reader->GetClassName() : "(none)") << "\n";
+  os << indent << "Skeleton: " << (this->Skeleton ? this->Skeleton->GetClassName() : "(none)")
+     << "\n";
+}

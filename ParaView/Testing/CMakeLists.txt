@@ -1,0 +1,34 @@
+# The ParaView plugin's tests, registered in the main build: each runs one pvbatch script in
+# the ParaView chroot (ParaView/chroot). They skip, saying why, when the chroot or the plugin
+# build is missing (CI makes both: .ci/run, Testing/run-tests.sh); the target paraview-plugin
+# builds the plugin into build/paraview.
+set(mocap_chroot_run "${CMAKE_SOURCE_DIR}/ParaView/chroot/run-in-chroot.sh")
+set(mocap_plugin_build "${CMAKE_BINARY_DIR}/paraview")
+add_custom_target(paraview-plugin
+  COMMAND "${mocap_chroot_run}" --
+    "${CMAKE_CURRENT_SOURCE_DIR}/build-plugin.sh" "${mocap_plugin_build}"
+  COMMENT "Building the ParaView plugin in the ParaView chroot"
+  USES_TERMINAL)
+
+set(mocap_corpus_bind)
+if (MOCAP_DATA_DIR)
+  set(mocap_corpus_bind --bind-ro "${MOCAP_DATA_DIR}")
+endif ()
+
+function (mocap_add_paraview_test name)
+  add_test(NAME "ParaView.${name}"
+    COMMAND "${mocap_chroot_run}" ${mocap_corpus_bind} --
+      "${CMAKE_CURRENT_SOURCE_DIR}/run-pvbatch.sh" "${mocap_plugin_build}"
+      "${CMAKE_BINARY_DIR}/Testing/ParaView/${name}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/${name}.py" ${ARGN})
+  set_tests_properties("ParaView.${name}" PROPERTIES
+    LABELS paraview
+    SKIP_RETURN_CODE 77
+    TIMEOUT 600
+    ENVIRONMENT "MOCAP_DATA_DIR=${MOCAP_DATA_DIR}")
+endfunction ()
+
+mocap_add_paraview_test(TestMocapPluginProxies)
+mocap_add_paraview_test(TestMocapBVHTake)
+mocap_add_paraview_test(TestMocapC3DTake)
+mocap_add_paraview_test(TestMocapReadersCorpus)
