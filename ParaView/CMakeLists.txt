@@ -8,20 +8,26 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 
 # The plugin's modules: every module of the take model, the readers and the filters, found
 # from their vtk.module files (a module that lands later is in the plugin without an edit
-# here), plus the plugin's own reader adapter.
-vtk_module_find_modules(mocap_paraview_module_files
+# here), plus the plugin's own reader adapter; not the take database (IO/Database: no reader
+# or filter, and it needs OpenSSL, which the chroot does not have).
+set(mocap_paraview_excluded MocapVTK::IODatabase)
+vtk_module_find_modules(mocap_paraview_found_files
   "${CMAKE_SOURCE_DIR}/Common"
   "${CMAKE_SOURCE_DIR}/IO"
   "${CMAKE_SOURCE_DIR}/Filters"
   "${CMAKE_CURRENT_SOURCE_DIR}/Readers")
+set(mocap_paraview_module_files)
 set(mocap_paraview_modules)
-foreach (module_file IN LISTS mocap_paraview_module_files)
+foreach (module_file IN LISTS mocap_paraview_found_files)
   file(STRINGS "${module_file}" module_lines)
   list(FIND module_lines "NAME" name_index)
   math(EXPR name_index "${name_index} + 1")
   list(GET module_lines ${name_index} module_name)
   string(STRIP "${module_name}" module_name)
-  list(APPEND mocap_paraview_modules "${module_name}")
+  if (NOT module_name IN_LIST mocap_paraview_excluded)
+    list(APPEND mocap_paraview_module_files "${module_file}")
+    list(APPEND mocap_paraview_modules "${module_name}")
+  endif ()
 endforeach ()
 set(MOCAP_PARAVIEW_MODULE_FILES ${mocap_paraview_module_files})
 set(MOCAP_PARAVIEW_MODULES ${mocap_paraview_modules})

@@ -266,5 +266,322 @@
         <View type="SpreadSheetView"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MocapExtractFrames" class="vtkMocapExtractFrames" label="Extract Frames">
+      <Documentation
+        short_help="Copies a range of frames of a take, with everything that belongs to them.">
+        Frames [Begin, End) of the take with their times, events, analog samples and C3D frame
+        parameters; a History line records the edit.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take to edit (a reader's Take output or a take filter's
+          output).</Documentation>
+      </InputProperty>
+      <InputProperty name="Analog" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Its analog table (a reader's Analog output), optional: cut and pasted with
+          the frames.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Begin" command="SetBegin" number_of_elements="1"
+        default_values="0">
+        <Documentation>First frame of the range (a frame number from 0, or seconds with
+          RangeInSeconds; default 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="End" command="SetEnd" number_of_elements="1"
+        default_values="-1">
+        <Documentation>End of the range, not included (frames or seconds; -1, the default, is the
+          end of the take).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RangeInSeconds" command="SetRangeInSeconds" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Begin and End are seconds in the take's time, not frame numbers (default
+          off).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Analog" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapRemoveFrames" class="vtkMocapRemoveFrames" label="Remove Frames">
+      <Documentation
+        short_help="Cuts a range of frames out of a take and closes it up, blending the seam.">
+        The take without frames [Begin, End): the frames after the cut move up, the seam is
+        re-interpolated over BlendFrames frames each side (Valid 2), and with Align the rest is
+        turned and moved so the root continues its path.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take to edit (a reader's Take output or a take filter's
+          output).</Documentation>
+      </InputProperty>
+      <InputProperty name="Analog" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Its analog table (a reader's Analog output), optional: cut and pasted with
+          the frames.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Begin" command="SetBegin" number_of_elements="1"
+        default_values="0">
+        <Documentation>First frame of the range (a frame number from 0, or seconds with
+          RangeInSeconds; default 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="End" command="SetEnd" number_of_elements="1"
+        default_values="-1">
+        <Documentation>End of the range, not included (frames or seconds; -1, the default, is the
+          end of the take).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RangeInSeconds" command="SetRangeInSeconds" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Begin and End are seconds in the take's time, not frame numbers (default
+          off).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Align" command="SetAlign" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn and move the frames after the cut so the root continues its path
+          (default on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BlendFrames" command="SetBlendFrames" number_of_elements="1"
+        default_values="5">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Frames re-interpolated on each side of a seam, marked Valid 2
+          (default 5).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Analog" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapInsertTake" class="vtkMocapInsertTake" label="Insert Take">
+      <Documentation
+        short_help="Pastes a take (the clip) into another before a frame, blending both seams.">
+        The take's frames before At, then the clip (resampled to the take's rate if needed),
+        then the rest; with Align the clip continues from the take's root position and heading.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take to edit (a reader's Take output or a take filter's
+          output).</Documentation>
+      </InputProperty>
+      <InputProperty name="Clip" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take to paste in (same joints).</Documentation>
+      </InputProperty>
+      <InputProperty name="Analog" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Its analog table (a reader's Analog output), optional: cut and pasted with
+          the frames.</Documentation>
+      </InputProperty>
+      <InputProperty name="ClipAnalog" port_index="3" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The clip's analog table, optional.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="At" command="SetAt" number_of_elements="1"
+        default_values="0">
+        <Documentation>Paste before this frame (or second, with AtInSeconds); negative appends
+          (default 0).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AtInSeconds" command="SetAtInSeconds" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>At is in seconds, not a frame number (default off).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Align" command="SetAlign" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn and move the clip to continue from the take's root (default
+          on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BlendFrames" command="SetBlendFrames" number_of_elements="1"
+        default_values="5">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Frames re-interpolated on each side of a seam, marked Valid 2
+          (default 5).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Analog" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapConcatenateTakes" class="vtkMocapConcatenateTakes"
+      label="Concatenate Takes">
+      <Documentation
+        short_help="Joins two takes with the same joints, one after the other, blending the seam.">
+        The frames of the first take, then those of the second (resampled to the first's rate
+        if it differs); with Align the second continues from the first's last root position and
+        heading.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The first take.</Documentation>
+      </InputProperty>
+      <InputProperty name="SecondTake" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take that follows (same joints).</Documentation>
+      </InputProperty>
+      <InputProperty name="Analog" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Its analog table (a reader's Analog output), optional: cut and pasted with
+          the frames.</Documentation>
+      </InputProperty>
+      <InputProperty name="SecondAnalog" port_index="3" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The second take's analog table, optional.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Align" command="SetAlign" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn and move the second take to continue from the first (default
+          on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BlendFrames" command="SetBlendFrames" number_of_elements="1"
+        default_values="5">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Frames re-interpolated on each side of a seam, marked Valid 2
+          (default 5).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Analog" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapResample" class="vtkMocapResample" label="Resample Take">
+      <Documentation
+        short_help="Resamples a take to a new frame rate (cubic positions, slerp orientations).">
+        The take at FrameRate Hz over the same duration (Catmull-Rom positions, slerp
+        orientations; samples on the input's grid are the input's, the others Valid 2).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take to edit (a reader's Take output or a take filter's
+          output).</Documentation>
+      </InputProperty>
+      <InputProperty name="Analog" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Its analog table (a reader's Analog output), optional: cut and pasted with
+          the frames.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FrameRate" command="SetFrameRate" number_of_elements="1"
+        default_values="60">
+        <DoubleRangeDomain name="range" min="0.001" max="100000"/>
+        <Documentation>The new frame rate in Hz (the class has no default; the proxy's is
+          60).</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Analog" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
