@@ -28,6 +28,16 @@ function (mocap_add_paraview_test name)
     ENVIRONMENT "MOCAP_DATA_DIR=${MOCAP_DATA_DIR}")
 endfunction ()
 
+# The readers end in vtkMocapSkeleton (Filters/Temporal): without it the plugin has no
+# working reader, and the tests say so instead of failing.
+if (NOT EXISTS "${CMAKE_SOURCE_DIR}/Filters/Temporal/vtk.module")
+  add_test(NAME ParaView.PluginNeedsFiltersTemporal
+    COMMAND sh -c "echo 'SKIP: Filters/Temporal (vtkMocapSkeleton) is not in this tree'; exit 77")
+  set_tests_properties(ParaView.PluginNeedsFiltersTemporal PROPERTIES
+    LABELS paraview SKIP_RETURN_CODE 77)
+  return ()
+endif ()
+
 mocap_add_paraview_test(TestMocapPluginProxies)
 mocap_add_paraview_test(TestMocapBVHTake)
 mocap_add_paraview_test(TestMocapC3DTake)

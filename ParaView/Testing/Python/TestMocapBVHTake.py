@@ -142,6 +142,20 @@ table = keys.GetClientSideObject().GetOutputDataObject(0)
 check(0 < table.GetNumberOfRows() <= 32, "Key Frames: 1 to 32 key frames (got %d)"
       % table.GetNumberOfRows())
 
+# A take filter, then the Skeleton filter: frames 600-719 (5 s to 6 s) of the take animate on
+# their own, and their skeleton at 5.5 s is the original take's frame 660.
+clip = simple.ExtractFrames(Input=simple.OutputPort(reader, 1), Begin=600, End=720)
+clip_skeleton = simple.SkeletonAtTime(Input=clip)
+clip_steps = list(clip_skeleton.TimestepValues)
+check(len(clip_steps) == 120 and t.close([clip_steps[0], clip_steps[-1]], [5.0, 719 / 120], 1e-9),
+      "Extract Frames 600-720 then Skeleton At Time: 120 time steps, 5 s to 5.992 s (got %d)"
+      % len(clip_steps))
+clip_skeleton.UpdatePipeline(5.5)
+part = clip_skeleton.GetClientSideObject().GetOutputDataObject(0)
+check_skeleton_at(part, 660 - 600, "clip at 5.5 s (frame 60 of the clip)")
+check(all(part.GetPoint(j) == take.GetPoint(660 * joints + j) for j in range(joints)),
+      "clip at 5.5 s = the take's frame 660")
+
 # A state file saved and loaded back gives the same pipeline.
 state = t.output_file("TestMocapBVHTake.pvsm")
 if os.path.exists(state):

@@ -16,6 +16,9 @@ PYTHON = {  # proxy -> its function in paraview.simple (from the label)
     "MocapSkeleton": "SkeletonAtTime", "MocapTrajectories": "Trajectories",
     "MocapMotionIndex": "MotionIndex", "MocapIndexDerivative": "MotionIndexDerivative",
     "MocapIndexStrip": "MotionIndexStrip", "MocapKeyFrames": "KeyFrames",
+    "MocapExtractFrames": "ExtractFrames", "MocapRemoveFrames": "RemoveFrames",
+    "MocapInsertTake": "InsertTake", "MocapConcatenateTakes": "ConcatenateTakes",
+    "MocapResample": "ResampleTake",
 }
 FILTERS = {  # proxy -> {property: default}
     "MocapSkeleton": {"KeepMissingBones": 0},
@@ -26,6 +29,12 @@ FILTERS = {  # proxy -> {property: default}
     "MocapIndexStrip": {"RowHeight": 8, "TargetWidth": 0},
     "MocapKeyFrames": {"MinimumSpacing": 0.25, "Threshold": 0.25,
                        "MaximumNumberOfKeyFrames": 32, "SmoothingWindow": 0.125},
+    "MocapExtractFrames": {"Begin": 0.0, "End": -1.0, "RangeInSeconds": 0},
+    "MocapRemoveFrames": {"Begin": 0.0, "End": -1.0, "RangeInSeconds": 0, "Align": 1,
+                          "BlendFrames": 5},
+    "MocapInsertTake": {"At": 0.0, "AtInSeconds": 0, "Align": 1, "BlendFrames": 5},
+    "MocapConcatenateTakes": {"Align": 1, "BlendFrames": 5},
+    "MocapResample": {"FrameRate": 60.0},
 }
 
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
