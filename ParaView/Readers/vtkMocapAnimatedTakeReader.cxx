@@ -25,45 +25,50 @@ vtkMocapAnimatedTakeReader::~vtkMocapAnimatedTakeReader()
   this->SetSkeleton(nullptr);
 }
 
-void vtkMocapAnimatedTakeReader::SetReader(vtkAlgorithm* reader)
+namespace
 {
-  if (reader == this->Reader)
+// Holds `value` in `member` with a reference; returns false when it was held already.
+bool Hold(vtkObject* owner, vtkAlgorithm*& member, vtkAlgorithm* value)
+{
+  if (value == member)
   {
-    return;
+    return false;
   }
-  vtkAlgorithm* old = this->Reader;
-  this->Reader = reader;
-  if (reader)
+  vtkAlgorithm* old = member;
+  member = value;
+  if (value)
   {
-    reader->Register(this);
+    value->Register(owner);
   }
   if (old)
   {
-    old->UnRegister(this);
+    old->UnRegister(owner);
   }
-  if (this->Skeleton)
+  return true;
+}
+}
+
+void vtkMocapAnimatedTakeReader::SetReader(vtkAlgorithm* reader)
+{
+  if (Hold(this, this->Reader, reader))
   {
-    this->Skeleton->SetInputConnection(reader ? reader->GetOutputPort(0) : nullptr);
+    this->Connect();
   }
-  this->Modified();
 }
 
 void vtkMocapAnimatedTakeReader::SetSkeleton(vtkAlgorithm* skeleton)
 {
-  if (skeleton == this->Skeleton)
+  if (Hold(this, this->Skeleton, skeleton))
   {
-    return;
+    this->Connect();
   }
-  vtkAlgorithm* old = this->Skeleton;
-  this->Skeleton = skeleton;
-  if (skeleton)
+}
+
+void vtkMocapAnimatedTakeReader::Connect()
+{
+  if (this->Skeleton)
   {
-    skeleton->Register(this);
-    skeleton->SetInputConnection(this->Reader ? this->Reader->GetOutputPort(0) : nullptr);
-  }
-  if (old)
-  {
-    old->UnRegister(this);
+    this->Skeleton->SetInputConnection(this->Reader ? this->Reader->GetOutputPort(0) : nullptr);
   }
   this->Modified();
 }

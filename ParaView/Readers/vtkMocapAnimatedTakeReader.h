@@ -62,6 +62,9 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// Connects the Skeleton's input to the Reader's take.
+  void Connect();
+
   vtkAlgorithm* Reader = nullptr;
   vtkAlgorithm* Skeleton = nullptr;
 
