@@ -19,32 +19,38 @@ mkdir -p "$output"
 export MOCAP_PARAVIEW_PLUGIN="$plugin" MOCAP_SOURCE_DIR="$source_dir" MOCAP_TEST_OUTPUT="$output"
 export PYTHONPATH="$source_dir/ParaView/Testing/Python${PYTHONPATH:+:$PYTHONPATH}"
 export LD_LIBRARY_PATH="$plugin_build/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-# A private X server: Xvfb picks a free display itself (-displayfd), which xvfb-run -a cannot
-# do reliably when other X servers of the machine are not visible in this chroot's /tmp.
+# A private X server on a random high display number: X servers of other processes on this
+# machine may hold low numbers in the abstract socket namespace without a lock file visible
+# here, and a client would then reach that server ("bad X server connection"); so neither
+# xvfb-run -a nor Xvfb -displayfd (both start low) is used.
 xvfb=""
-fifo="$(mktemp -u "${TMPDIR:-/tmp}/mocap-xvfb.XXXXXX")"
-trap '[ -z "$xvfb" ] || kill "$xvfb" 2> /dev/null || true; rm -f "$fifo"' EXIT
+trap '[ -z "$xvfb" ] || kill "$xvfb" 2> /dev/null || true' EXIT
 start_xvfb() {
-  rm -f "$fifo"
-  mkfifo "$fifo"
-  Xvfb -displayfd 5 -screen 0 1280x1024x24 -nolisten tcp 5> "$fifo" > "$output/xvfb.log" 2>&1 &
+  local display=$((1000 + RANDOM % 20000))
+  while [ -e "/tmp/.X$display-lock" ] || [ -e "/tmp/.X11-unix/X$display" ]; do
+    display=$((display + 1))
+  done
+  Xvfb ":$display" -screen 0 1280x1024x24 -nolisten tcp > "$output/xvfb.log" 2>&1 &
   xvfb=$!
-  local display=""
-  read -r -t 60 display < "$fifo" || true
-  if [ -z "$display" ]; then
-    echo "run-pvbatch.sh: Xvfb did not start (log: $output/xvfb.log)" >&2
+  for _ in $(seq 300); do
+    [ -S "/tmp/.X11-unix/X$display" ] && break
+    kill -0 "$xvfb" 2> /dev/null || break
+    sleep 0.1
+  done
+  if [ ! -S "/tmp/.X11-unix/X$display" ]; then
+    echo "run-pvbatch.sh: Xvfb :$display did not start (log: $output/xvfb.log)" >&2
     exit 1
   fi
   export DISPLAY=":$display"
 }
 
-# Seen once on a loaded machine: pvbatch aborts with "bad X server connection" on a server
-# that had just said it was ready. That (and only that) is retried once, on a new server.
+# Should pvbatch still abort with "bad X server connection", that (and only that) is retried
+# once, on another display number.
 for attempt in 1 2; do
   start_xvfb
   status=0
-  pvbatch --force-offscreen-rendering "$@" > >(tee "$output/pvbatch.log") 2>&1 || status=$?
-  wait "$!" 2> /dev/null || true
+  pvbatch --force-offscreen-rendering "$@" > "$output/pvbatch.log" 2>&1 || status=$?
+  cat "$output/pvbatch.log"
   kill "$xvfb" 2> /dev/null || true
   wait "$xvfb" 2> /dev/null || true
   xvfb=""

@@ -152,8 +152,9 @@ check(len(clip_steps) == 120 and t.close([clip_steps[0], clip_steps[-1]], [5.0, 
       % len(clip_steps))
 clip_skeleton.UpdatePipeline(5.5)
 part = clip_skeleton.GetClientSideObject().GetOutputDataObject(0)
-check_skeleton_at(part, 660 - 600, "clip at 5.5 s (frame 60 of the clip)")
-check(all(part.GetPoint(j) == take.GetPoint(660 * joints + j) for j in range(joints)),
+check(t.field_value(part, "Frame") == 60, "clip at 5.5 s shows the clip's frame 60")
+check(part.GetNumberOfPoints() == joints and
+      all(part.GetPoint(j) == take.GetPoint(660 * joints + j) for j in range(joints)),
       "clip at 5.5 s = the take's frame 660")
 
 # A state file saved and loaded back gives the same pipeline.
