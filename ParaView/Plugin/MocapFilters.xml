@@ -583,5 +583,70 @@
         <ShowInMenu category="Motion Capture"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MocapGapFill" class="vtkMocapGapFill" label="Gap Fill">
+      <Documentation
+        short_help="Fills the gaps of a take (Valid 0 samples); filled samples are Valid 2.">
+        Positions by the chosen method, orientations by shortest-path slerp, segment lengths
+        restored along JointParents; measured samples unchanged. Output 1 is a table with one
+        row per gap (joint, first and last frame, method, filled or why not).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The take with gaps (a reader's Take output).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Bezier"/>
+          <Entry value="2" text="Linear"/>
+          <Entry value="3" text="CubicSpline"/>
+          <Entry value="4" text="Pchip"/>
+          <Entry value="5" text="Rigid"/>
+          <Entry value="6" text="Pca"/>
+        </EnumerationDomain>
+        <Documentation>How positions are filled (default Auto).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AlphaMode" command="SetAlphaMode" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Given"/>
+          <Entry value="1" text="Auto"/>
+          <Entry value="2" text="Fit"/>
+        </EnumerationDomain>
+        <Documentation>The Bezier alpha: Given (Alpha), Auto (default: velocity continuous)
+          or Fit.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1"
+        default_values="5">
+        <Documentation>The Bezier alpha when AlphaMode is Given (default 5).</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="MaxGap" command="SetMaxGap" number_of_elements="1"
+        default_values="0">
+        <Documentation>Longest gap filled, in frames; 0 (default) is no limit.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="RestoreSegmentLengths" command="SetRestoreSegmentLengths"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Restore segment lengths, walking the skeleton from the root (default
+          on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CorrectOrientations" command="SetCorrectOrientations"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn filled orientations onto their bones (default on).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Gaps" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

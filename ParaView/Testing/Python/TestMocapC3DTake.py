@@ -48,4 +48,22 @@ if analog.GetNumberOfColumns() > 1 and analog.GetNumberOfRows() > 0:
     value = analog.GetColumn(1).GetTuple1(0)
     check(abs(value - -26.6599) <= 1e-3, "analog 0, sample 0 = -26.6599 (got %r)" % value)
 
+# Gap Fill on the Take output: every missing sample is either filled (Valid 2) or reported
+# skipped, and the measured samples are unchanged.
+fill = simple.GapFill(Input=simple.OutputPort(reader, 1))
+fill.UpdatePipeline()
+filled = fill.GetClientSideObject().GetOutputDataObject(0)
+valid_in = take.GetPointData().GetArray("Valid")
+valid_out = filled.GetPointData().GetArray("Valid")
+n = take.GetNumberOfPoints()
+missing = sum(1 for i in range(n) if valid_in.GetValue(i) == 0)
+made = sum(1 for i in range(n) if valid_out.GetValue(i) == 2)
+count_filled = t.field_value(filled, "FilledSamples")
+count_skipped = t.field_value(filled, "SkippedSamples")
+check(count_filled is not None and made == count_filled and
+      count_filled + count_skipped == missing,
+      "Gap Fill: %d missing = %s filled (Valid 2: %d) + %s skipped"
+      % (missing, count_filled, made, count_skipped))
+check(all(filled.GetPoint(i) == take.GetPoint(i) for i in range(n) if valid_in.GetValue(i) == 1),
+      "Gap Fill leaves the measured samples unchanged")
 t.finish()

@@ -18,7 +18,7 @@ PYTHON = {  # proxy -> its function in paraview.simple (from the label)
     "MocapIndexStrip": "MotionIndexStrip", "MocapKeyFrames": "KeyFrames",
     "MocapExtractFrames": "ExtractFrames", "MocapRemoveFrames": "RemoveFrames",
     "MocapInsertTake": "InsertTake", "MocapConcatenateTakes": "ConcatenateTakes",
-    "MocapResample": "ResampleTake",
+    "MocapResample": "ResampleTake", "MocapGapFill": "GapFill",
 }
 FILTERS = {  # proxy -> {property: default}
     "MocapSkeleton": {"KeepMissingBones": 0},
@@ -35,6 +35,8 @@ FILTERS = {  # proxy -> {property: default}
     "MocapInsertTake": {"At": 0.0, "AtInSeconds": 0, "Align": 1, "BlendFrames": 5},
     "MocapConcatenateTakes": {"Align": 1, "BlendFrames": 5},
     "MocapResample": {"FrameRate": 60.0},
+    "MocapGapFill": {"Method": "Auto", "AlphaMode": "Auto", "Alpha": 5.0, "MaxGap": 0,
+                     "RestoreSegmentLengths": 1, "CorrectOrientations": 1},
 }
 
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
