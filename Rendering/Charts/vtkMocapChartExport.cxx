@@ -15,6 +15,9 @@
 #include <cstdio>
 #include <fstream>
 
+#include <stdlib.h> // mkstemp
+#include <unistd.h> // close
+
 vtkStandardNewMacro(vtkMocapChartExport);
 
 namespace
@@ -89,8 +92,18 @@ std::string vtkMocapChartExport::Write(vtkRenderWindow* window, const std::strin
       }
       else
       {
-        // GL2PS appends the extension to the prefix it is given.
-        const std::string prefix = temporary + ".gl2ps";
+        // GL2PS appends the extension to the prefix it is given, so it cannot write into the
+        // atomic temporary itself (a /proc/self/fd name): it writes a private side file in
+        // the temporary folder whose bytes are then copied into the temporary.
+        char side[] = "/tmp/mocap-chart-XXXXXX";
+        const int fd = ::mkstemp(side);
+        if (fd < 0)
+        {
+          why = "cannot make a file for the SVG exporter";
+          return false;
+        }
+        ::close(fd);
+        const std::string prefix = side;
         vtkNew<vtkGL2PSExporter> exporter;
         exporter->SetRenderWindow(window);
         exporter->SetFileFormatToSVG();
@@ -100,9 +113,21 @@ std::string vtkMocapChartExport::Write(vtkRenderWindow* window, const std::strin
         exporter->TextAsPathOff();
         exporter->SetFilePrefix(prefix.c_str());
         exporter->Write();
-        if (std::rename((prefix + ".svg").c_str(), temporary.c_str()) != 0)
+        bool copied = false;
         {
-          std::remove((prefix + ".svg").c_str());
+          std::ifstream in(prefix + ".svg", std::ios::binary);
+          std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+          if (in && out)
+          {
+            out << in.rdbuf();
+            out.flush();
+            copied = static_cast<bool>(out);
+          }
+        }
+        std::remove((prefix + ".svg").c_str());
+        std::remove(prefix.c_str());
+        if (!copied)
+        {
           why = "the SVG exporter wrote nothing";
           return false;
         }
