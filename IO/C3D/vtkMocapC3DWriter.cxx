@@ -311,6 +311,12 @@ bool vtkMocapC3DWriter::WriteFile(vtkPolyData* take, vtkTable* analog, std::stri
   SetNumber(file, "POINT", "RATE", rate, mocap::c3d::Float);
   SetNumber(file, "POINT", "FRAMES", static_cast<double>(F),
     F <= 32767 ? mocap::c3d::Int16 : mocap::c3d::Float);
+  if (F > 65535 || file.Find("POINT", "LONG_FRAMES"))
+  {
+    // Cortex and QTM store the count again as a float POINT:LONG_FRAMES, which readers prefer
+    // to POINT:FRAMES: a stale one would make the written file read back with the old count.
+    SetNumber(file, "POINT", "LONG_FRAMES", static_cast<double>(F), mocap::c3d::Float);
+  }
   SetStringList(file, "POINT", "LABELS", view.JointNames());
   {
     const std::string units = vtkMocapTake::GetUnits(take);

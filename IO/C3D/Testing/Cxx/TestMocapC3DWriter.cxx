@@ -383,3 +383,24 @@ TEST(TestMocapC3DWriter, PermissionsAreKeptAndReadOnlyIsRefused)
   EXPECT_EQ(std::filesystem::file_size(out), size);
 }
 } // namespace
+
+TEST(TestMocapC3DWriter, StaleLongFramesIsRewritten)
+{
+  // QTM writes the frame count again as a float POINT:LONG_FRAMES, which readers prefer to
+  // POINT:FRAMES. A filter that changes the frame count without touching the parameters leaves
+  // a stale one; the writer must describe the take it writes, not the parameters it was given.
+  MOCAP_CORPUS_FILE_OR_SKIP(path, "ezc3d-testFiles/Qualisys.c3d");
+  Read a(path);
+  ASSERT_TRUE(a.Take);
+  const vtkIdType frames = vtkMocapTake::GetNumberOfFrames(a.Take);
+  auto* longFrames =
+    vtkDataArray::SafeDownCast(a.Take->GetFieldData()->GetAbstractArray("C3D:POINT:LONG_FRAMES"));
+  ASSERT_NE(longFrames, nullptr) << "Qualisys.c3d is expected to carry POINT:LONG_FRAMES";
+  longFrames->SetTuple1(0, static_cast<double>(frames + 100));
+  const std::string out = mocap::testing::TemporaryFile("stale-long-frames.c3d");
+  ASSERT_TRUE(Write(a.Take, a.Analog, out));
+  Read b(out);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(b.Take), frames);
+  EXPECT_EQ(Numbers(b.Take->GetFieldData(), "C3D:POINT:LONG_FRAMES")[0],
+            static_cast<double>(frames));
+}
