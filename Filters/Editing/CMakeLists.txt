@@ -3,6 +3,7 @@ set(classes
   vtkMocapEditFilter
   vtkMocapEditList
   vtkMocapExtractFrames
+  vtkMocapFrameRangeFilter
   vtkMocapInsertTake
   vtkMocapRemoveFrames
   vtkMocapResample)

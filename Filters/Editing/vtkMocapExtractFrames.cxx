@@ -12,38 +12,19 @@ vtkMocapExtractFrames::vtkMocapExtractFrames() = default;
 void vtkMocapExtractFrames::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Begin: " << this->Begin << "\n";
-  os << indent << "End: " << this->End << "\n";
-  os << indent << "RangeInSeconds: " << this->RangeInSeconds << "\n";
 }
 
-int vtkMocapExtractFrames::RequestInformation(vtkInformation* request,
-                                              vtkInformationVector** inputVector,
-                                              vtkInformationVector* outputVector)
+bool vtkMocapExtractFrames::OutputInformation(const mocap::edit::FrameRange& r,
+                                              mocap::edit::TakeInfo& info)
 {
-  this->Superclass::RequestInformation(request, inputVector, outputVector);
-  mocap::edit::TakeInfo info;
-  mocap::edit::FrameRange r;
-  if (mocap::edit::GetInputInfo(inputVector[0], info) &&
-      mocap::edit::RangeOf(info, this->Begin, this->End, this->RangeInSeconds, r))
-  {
-    info.Start += r.Begin / info.Rate;
-    info.Frames = r.Count();
-    mocap::edit::SetOutputInfo(outputVector, info);
-  }
-  else
-  {
-    mocap::edit::ClearOutputInfo(outputVector);
-  }
-  return 1;
+  info.Start += r.Begin / info.Rate;
+  info.Frames = r.Count();
+  return true;
 }
 
-bool vtkMocapExtractFrames::Edit(const std::vector<mocap::edit::Clip>& inputs,
-                                 mocap::edit::Clip& output, mocap::edit::EditReport& report,
-                                 std::string& error)
+bool vtkMocapExtractFrames::EditRange(const mocap::edit::Clip& input,
+                                      const mocap::edit::FrameRange& r, mocap::edit::Clip& output,
+                                      mocap::edit::EditReport& report, std::string& error)
 {
-  mocap::edit::FrameRange r;
-  return mocap::edit::RangeOfTake(inputs[0].Take, this->Begin, this->End, this->RangeInSeconds, r,
-                                  error) &&
-    mocap::edit::ExtractFrames(inputs[0], r, output, report, error);
+  return mocap::edit::ExtractFrames(input, r, output, report, error);
 }

@@ -8,7 +8,7 @@
  *
  * Settings: Begin (0), End (-1: the end), RangeInSeconds (false).
  *
- * Ports as vtkMocapEditFilter: one take (port 0) and its optional analog table (port 1).
+ * Ports as vtkMocapEditFilter; the range as vtkMocapFrameRangeFilter: one take (port 0) and its optional analog table (port 1).
  * RequestInformation publishes the new NUMBER_OF_FRAMES (and FRAME_RATE, START_TIME) computed
  * from the input's information keys alone.
  */
@@ -16,39 +16,25 @@
 #define vtkMocapExtractFrames_h
 
 #include "MocapVTKFiltersEditingModule.h" // for export macro
-#include "vtkMocapEditFilter.h"
+#include "vtkMocapFrameRangeFilter.h"
 
-class MOCAPVTKFILTERSEDITING_EXPORT vtkMocapExtractFrames : public vtkMocapEditFilter
+class MOCAPVTKFILTERSEDITING_EXPORT vtkMocapExtractFrames : public vtkMocapFrameRangeFilter
 {
 public:
   static vtkMocapExtractFrames* New();
-  vtkTypeMacro(vtkMocapExtractFrames, vtkMocapEditFilter);
+  vtkTypeMacro(vtkMocapExtractFrames, vtkMocapFrameRangeFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /// The range [Begin, End): frames from 0, or seconds of the take's own time when
-  /// RangeInSeconds is on. End < 0 (the default) means the end of the take. Begin default 0.
-  vtkSetMacro(Begin, double);
-  vtkGetMacro(Begin, double);
-  vtkSetMacro(End, double);
-  vtkGetMacro(End, double);
-  vtkSetMacro(RangeInSeconds, bool);
-  vtkGetMacro(RangeInSeconds, bool);
-  vtkBooleanMacro(RangeInSeconds, bool);
-  ///@}
 
 protected:
   vtkMocapExtractFrames();
   ~vtkMocapExtractFrames() override = default;
 
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-                         vtkInformationVector* outputVector) override;
-  bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-            mocap::edit::EditReport& report, std::string& error) override;
-
-  double Begin = 0.0;
-  double End = -1.0;
-  bool RangeInSeconds = false;
+  bool OutputInformation(const mocap::edit::FrameRange& range,
+                         mocap::edit::TakeInfo& info) override;
+  bool EditRange(const mocap::edit::Clip& input, const mocap::edit::FrameRange& range,
+                 mocap::edit::Clip& output, mocap::edit::EditReport& report,
+                 std::string& error) override;
 
 private:
   vtkMocapExtractFrames(const vtkMocapExtractFrames&) = delete;

@@ -13,7 +13,7 @@
  * Settings: Begin (0), End (-1: the end), RangeInSeconds (false), Align (true),
  * BlendFrames (10).
  *
- * Ports as vtkMocapEditFilter: one take (port 0) and its optional analog table (port 1).
+ * Ports as vtkMocapEditFilter; the range as vtkMocapFrameRangeFilter: one take (port 0) and its optional analog table (port 1).
  * RequestInformation publishes the new NUMBER_OF_FRAMES (and FRAME_RATE, START_TIME) computed
  * from the input's information keys alone.
  */
@@ -21,26 +21,14 @@
 #define vtkMocapRemoveFrames_h
 
 #include "MocapVTKFiltersEditingModule.h" // for export macro
-#include "vtkMocapEditFilter.h"
+#include "vtkMocapFrameRangeFilter.h"
 
-class MOCAPVTKFILTERSEDITING_EXPORT vtkMocapRemoveFrames : public vtkMocapEditFilter
+class MOCAPVTKFILTERSEDITING_EXPORT vtkMocapRemoveFrames : public vtkMocapFrameRangeFilter
 {
 public:
   static vtkMocapRemoveFrames* New();
-  vtkTypeMacro(vtkMocapRemoveFrames, vtkMocapEditFilter);
+  vtkTypeMacro(vtkMocapRemoveFrames, vtkMocapFrameRangeFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// The range [Begin, End): frames from 0, or seconds of the take's own time when
-  /// RangeInSeconds is on. End < 0 (the default) means the end of the take. Begin default 0.
-  vtkSetMacro(Begin, double);
-  vtkGetMacro(Begin, double);
-  vtkSetMacro(End, double);
-  vtkGetMacro(End, double);
-  vtkSetMacro(RangeInSeconds, bool);
-  vtkGetMacro(RangeInSeconds, bool);
-  vtkBooleanMacro(RangeInSeconds, bool);
-  ///@}
 
   ///@{
   /// Move the frames after the cut so that the root continues its path (default true).
@@ -53,14 +41,12 @@ protected:
   vtkMocapRemoveFrames();
   ~vtkMocapRemoveFrames() override = default;
 
-  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
-                         vtkInformationVector* outputVector) override;
-  bool Edit(const std::vector<mocap::edit::Clip>& inputs, mocap::edit::Clip& output,
-            mocap::edit::EditReport& report, std::string& error) override;
+  bool OutputInformation(const mocap::edit::FrameRange& range,
+                         mocap::edit::TakeInfo& info) override;
+  bool EditRange(const mocap::edit::Clip& input, const mocap::edit::FrameRange& range,
+                 mocap::edit::Clip& output, mocap::edit::EditReport& report,
+                 std::string& error) override;
 
-  double Begin = 0.0;
-  double End = -1.0;
-  bool RangeInSeconds = false;
   bool Align = true;
 
 private:
