@@ -913,32 +913,51 @@ bool StoreStoSample(Table& table, int width, const double* v, bool measured,
   table.Valid.push_back(measured ? 1 : 0);
   return true;
 }
-} // namespace
-
-bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::string& error,
-  std::vector<std::string>& warnings, const std::function<void(double)>& progress)
+// How the rows of a storage file split into cells, and how many numbers a cell holds.
+struct StoLayout
 {
-  table = Table();
-  auto fail = [&](const std::string& message) {
-    table = Table();
-    error = message;
-    return false;
-  };
-  if (!data || size == 0)
+  char Delimiter = '\t'; // or ' ': any run of spaces
+  int Width = 0;         // 4: quaternions, 3: 3-vectors, 0: not known yet (no DataType line)
+  std::size_t Columns = 0;
+
+  void Split(std::string_view line, std::vector<std::string>& out) const
   {
-    return fail("the file is empty");
+    out.clear();
+    if (this->Delimiter == '\t')
+    {
+      SplitFields(line, '\t', out);
+      return;
+    }
+    text::AppendWords(line, out);
   }
-  LineReader lines(data, size);
+};
+
+// The cell width a DataType names (0 when the header has none).
+bool StoWidthOfDataType(const std::string& dataType, int& width, std::string& error)
+{
+  width = 0;
+  if (dataType == "quaternion" || dataType == "simtk::quaternion_<double>")
+  {
+    width = 4;
+  }
+  else if (dataType == "vec3" || dataType == "simtk::vec3")
+  {
+    width = 3;
+  }
+  else if (!dataType.empty())
+  {
+    error = "DataType " + Quote(dataType) + ": this reader reads tables of quaternions " +
+      "(DataType=Quaternion) or of 3-vectors (DataType=Vec3)";
+    return false;
+  }
+  return true;
+}
+
+// The first non-blank line after endheader: "time" and the sensor names into `table`.
+bool ReadStoColumnRow(LineReader& lines, const StoHeader& header, Table& table, StoLayout& layout,
+  std::string& error)
+{
   std::string_view line;
-  StoHeader header;
-  if (!ReadStoHeader(lines, table, header, error))
-  {
-    table = Table();
-    return false;
-  }
-  const std::string& dataType = header.DataType;
-  // the column row
-  std::vector<std::string> names;
   std::size_t columnLine = 0;
   while (lines.Next(line))
   {
@@ -950,60 +969,75 @@ bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::stri
   }
   if (!columnLine)
   {
-    return fail(At(lines.Line()) + ": the file ends after endheader, before the column row");
+    error = At(lines.Line()) + ": the file ends after endheader, before the column row";
+    return false;
   }
-  const char delimiter = line.find('\t') != std::string_view::npos ? '\t' : ' ';
-  auto splitRow = [delimiter](std::string_view l, std::vector<std::string>& out) {
-    out.clear();
-    if (delimiter == '\t')
-    {
-      SplitFields(l, '\t', out);
-      return;
-    }
-    text::AppendWords(l, out);
-  };
-  splitRow(line, names);
+  layout.Delimiter = line.find('\t') != std::string_view::npos ? '\t' : ' ';
+  std::vector<std::string> names;
+  layout.Split(line, names);
   while (!names.empty() && names.back().empty())
   {
     names.pop_back();
   }
   if (names.empty() || !EqualsNoCase(names[0], "time"))
   {
-    return fail(At(columnLine) + ": the first column is not 'time' (found " + Quote(line) + ")");
+    error = At(columnLine) + ": the first column is not 'time' (found " + Quote(line) + ")";
+    return false;
   }
   if (names.size() < 2)
   {
-    return fail(At(columnLine) + ": the table has no columns after time");
+    error = At(columnLine) + ": the table has no columns after time";
+    return false;
   }
   for (std::size_t c = 1; c < names.size(); ++c)
   {
     if (names[c].empty())
     {
-      return fail(At(columnLine) + ", column " + std::to_string(c + 1) + ": no name");
+      error = At(columnLine) + ", column " + std::to_string(c + 1) + ": no name";
+      return false;
     }
     table.SensorNames.push_back(names[c]);
   }
-  int width = 0;
-  if (dataType == "quaternion" || dataType == "simtk::quaternion_<double>")
+  layout.Columns = table.Sensors() + 1;
+  return StoWidthOfDataType(header.DataType, layout.Width, error);
+}
+
+// Without a DataType line the first row's first non-blank cell says what the cells are.
+bool StoWidthOfFirstRow(const std::vector<std::string>& fields, std::size_t lineNumber,
+  StoLayout& layout, std::string& error)
+{
+  for (std::size_t c = 1; c < layout.Columns && layout.Width == 0; ++c)
   {
-    width = 4;
+    if (!fields[c].empty())
+    {
+      layout.Width = static_cast<int>(std::count(fields[c].begin(), fields[c].end(), ',')) + 1;
+    }
   }
-  else if (dataType == "vec3" || dataType == "simtk::vec3")
+  if (layout.Width != 3 && layout.Width != 4)
   {
-    width = 3;
+    error = At(lineNumber) + ": the cells are not quaternions w,x,y,z nor 3-vectors " +
+      "(no DataType line, and the first cell holds " + std::to_string(layout.Width) + " numbers)";
+    return false;
   }
-  else if (!dataType.empty())
-  {
-    return fail("DataType " + Quote(dataType) + ": this reader reads tables of quaternions " +
-      "(DataType=Quaternion) or of 3-vectors (DataType=Vec3)");
-  }
-  const std::size_t S = table.Sensors();
-  const std::size_t columns = S + 1;
+  return true;
+}
+
+// What the rows leave to say once they are read.
+struct StoRowsRead
+{
+  std::vector<std::size_t> RowLines;
+  std::size_t Unnormalized = 0;
+  ShortRows Short;
+};
+
+// The data rows after the column row.
+bool ReadStoRows(LineReader& lines, std::size_t size, StoLayout& layout, Table& table,
+  StoRowsRead& read, std::string& error, const std::function<void(double)>& progress)
+{
+  std::string_view line;
   std::vector<std::string> fields;
-  std::vector<std::size_t> rowLines;
-  std::size_t unnormalized = 0;
-  ShortRows shortRows;
   text::RowProgress rowProgress(lines, progress);
+  const std::size_t columns = layout.Columns;
   while (lines.Next(line))
   {
     if (Trim(line).empty())
@@ -1011,76 +1045,77 @@ bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::stri
       continue;
     }
     const std::size_t lineNumber = lines.Line();
-    splitRow(line, fields);
+    layout.Split(line, fields);
     while (fields.size() > columns && fields.back().empty())
     {
       fields.pop_back();
     }
     if (fields.size() > columns)
     {
-      return fail(At(lineNumber) + ": " + std::to_string(fields.size()) + " fields for " +
-        std::to_string(columns) + " columns");
+      error = At(lineNumber) + ": " + std::to_string(fields.size()) + " fields for " +
+        std::to_string(columns) + " columns";
+      return false;
     }
-    if (!shortRows.Pad(fields, columns, lineNumber, size))
+    if (!read.Short.Pad(fields, columns, lineNumber, size))
     {
-      return fail(At(lineNumber) + ": too many rows shorter than the column row");
+      error = At(lineNumber) + ": too many rows shorter than the column row";
+      return false;
     }
     double time = 0.0;
     if (ParseNumber(fields[0].data(), fields[0].size(), time) != NumberKind::Value)
     {
-      return fail(At(lineNumber) + ": the time " + Quote(fields[0]) + " is not a finite number");
+      error = At(lineNumber) + ": the time " + Quote(fields[0]) + " is not a finite number";
+      return false;
     }
-    if (width == 0)
+    if (layout.Width == 0 && !StoWidthOfFirstRow(fields, lineNumber, layout, error))
     {
-      // no DataType line: the first row's first non-blank cell says what the cells are
-      for (std::size_t c = 1; c < columns && width == 0; ++c)
-      {
-        if (!fields[c].empty())
-        {
-          width = static_cast<int>(std::count(fields[c].begin(), fields[c].end(), ',')) + 1;
-        }
-      }
-      if (width != 3 && width != 4)
-      {
-        return fail(At(lineNumber) + ": the cells are not quaternions w,x,y,z nor 3-vectors " +
-          "(no DataType line, and the first cell holds " + std::to_string(width) + " numbers)");
-      }
+      return false;
     }
     if (table.Times.empty())
     {
-      table.HasOrientation = width == 4;
-      table.HasPosition = width == 3;
-      table.OrientationConvention = width == 4 ? "quaternion" : "";
+      table.HasOrientation = layout.Width == 4;
+      table.HasPosition = layout.Width == 3;
+      table.OrientationConvention = layout.Width == 4 ? "quaternion" : "";
     }
     table.Times.push_back(time);
-    rowLines.push_back(lineNumber);
+    read.RowLines.push_back(lineNumber);
     for (std::size_t c = 1; c < columns; ++c)
     {
       double v[4];
       int present = 0;
       std::string problem;
-      if (!ParseStoCell(fields[c], width, v, present, problem) ||
-        !StoreStoSample(table, width, v, present == width, unnormalized, problem))
+      if (!ParseStoCell(fields[c], layout.Width, v, present, problem) ||
+        !StoreStoSample(table, layout.Width, v, present == layout.Width, read.Unnormalized,
+          problem))
       {
-        return fail(At(lineNumber) + ", column " + std::to_string(c + 1) + ": " + problem);
+        error = At(lineNumber) + ", column " + std::to_string(c + 1) + ": " + problem;
+        return false;
       }
     }
     rowProgress.Row();
   }
   if (table.Frames() == 0)
   {
-    return fail(At(lines.Line()) + ": the table has a column row but no data rows");
+    error = At(lines.Line()) + ": the table has a column row but no data rows";
+    return false;
   }
-  if (shortRows.Count)
+  return true;
+}
+
+// The warnings a storage file's rows deserve once they are all read.
+void StoRowWarnings(const StoHeader& header, const Table& table, const StoRowsRead& read,
+  std::vector<std::string>& warnings)
+{
+  if (read.Short.Count)
   {
-    warnings.push_back(std::to_string(shortRows.Count) + " rows have fewer cells than the " +
-      "column row (first: line " + std::to_string(shortRows.First) +
+    warnings.push_back(std::to_string(read.Short.Count) + " rows have fewer cells than the " +
+      "column row (first: line " + std::to_string(read.Short.First) +
       "); their missing cells are missing");
   }
-  if (unnormalized)
+  if (read.Unnormalized)
   {
-    warnings.push_back(std::to_string(unnormalized) + " quaternions are not of unit length (by " +
-      "more than 0.001); they were normalized");
+    warnings.push_back(std::to_string(read.Unnormalized) + " quaternions are not of unit " +
+      "length (by more than 0.001); they were normalized");
   }
   if (header.DeclaredRows >= 0.0 &&
     header.DeclaredRows != static_cast<double>(table.Frames()))
@@ -1088,7 +1123,31 @@ bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::stri
     warnings.push_back("the header declares " + header.DeclaredRowsText + " rows but the file " +
       "has " + std::to_string(table.Frames()) + "; reading the rows");
   }
-  if (!FinishTimes(table, header.RateStated, rowLines, error, warnings))
+}
+} // namespace
+
+bool ParseOpenSimSTO(const char* data, std::size_t size, Table& table, std::string& error,
+  std::vector<std::string>& warnings, const std::function<void(double)>& progress)
+{
+  table = Table();
+  if (!data || size == 0)
+  {
+    error = "the file is empty";
+    return false;
+  }
+  LineReader lines(data, size);
+  StoHeader header;
+  StoLayout layout;
+  StoRowsRead read;
+  if (!ReadStoHeader(lines, table, header, error) ||
+    !ReadStoColumnRow(lines, header, table, layout, error) ||
+    !ReadStoRows(lines, size, layout, table, read, error, progress))
+  {
+    table = Table();
+    return false;
+  }
+  StoRowWarnings(header, table, read, warnings);
+  if (!FinishTimes(table, header.RateStated, read.RowLines, error, warnings))
   {
     table = Table();
     return false;
