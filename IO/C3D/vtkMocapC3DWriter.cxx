@@ -131,6 +131,195 @@ std::vector<std::string> StringValues(vtkFieldData* fd, const char* name)
   }
   return result;
 }
+
+// The analog channels to write.
+struct AnalogChannels
+{
+  std::vector<vtkDataArray*> Columns;
+  std::vector<std::string> Names;
+  std::size_t SamplesPerFrame = 0;
+};
+
+// The analog channels of `analog`: every column but a leading Time column, with their samples
+// per frame for a take of F frames. An analog table with no rows gives no channels.
+bool GatherAnalogChannels(vtkTable* analog, std::size_t F, AnalogChannels& channels,
+  std::string& error)
+{
+  channels = AnalogChannels();
+  if (!analog)
+  {
+    return true;
+  }
+  for (vtkIdType c = 0; c < analog->GetNumberOfColumns(); ++c)
+  {
+    const char* name = analog->GetColumnName(c);
+    if (c == 0 && name && std::string(name) == "Time")
+    {
+      continue;
+    }
+    auto* d = vtkDataArray::SafeDownCast(analog->GetColumn(c));
+    if (!d || d->GetNumberOfComponents() != 1)
+    {
+      error = "analog column " + std::to_string(c) + " is not a one-component numeric array";
+      return false;
+    }
+    channels.Columns.push_back(d);
+    channels.Names.push_back(name ? name : "");
+  }
+  const std::size_t rows = static_cast<std::size_t>(analog->GetNumberOfRows());
+  if (channels.Columns.empty() || rows == 0)
+  {
+    channels = AnalogChannels();
+    return true;
+  }
+  if (F == 0 || rows % F != 0)
+  {
+    error = "the analog table has " + std::to_string(rows) +
+      " rows, not a whole multiple of the take's " + std::to_string(F) + " frames";
+    return false;
+  }
+  channels.SamplesPerFrame = rows / F;
+  return true;
+}
+
+// POINT:SCALE's magnitude: the source's (residuals are in its units), else one that fits the
+// largest coordinate in an int16 file's range, as a float file's readers expect.
+double PointScale(const File& file, const double* xyz, const std::uint8_t* valid, std::size_t n)
+{
+  const double kept = std::fabs(file.Number("POINT", "SCALE", 0.0));
+  if (kept > 0 && std::isfinite(kept))
+  {
+    return kept;
+  }
+  double maxAbs = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (valid[k])
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        if (std::isfinite(xyz[3 * k + i]))
+        {
+          maxAbs = std::max(maxAbs, std::fabs(xyz[3 * k + i]));
+        }
+      }
+    }
+  }
+  return maxAbs > 0 ? maxAbs / 32000.0 : 1.0;
+}
+
+// The POINT group (and the TRIAL fields) describing the take's points as written.
+void DescribePoints(File& file, vtkPolyData* take, const mocap::TakeView& view, double scale,
+  std::uint32_t first, std::uint64_t last)
+{
+  const std::size_t P = static_cast<std::size_t>(view.Joints());
+  const std::size_t F = static_cast<std::size_t>(view.Frames());
+  const double rate = view.FrameRate();
+  SetNumber(file, "POINT", "USED", static_cast<double>(P), mocap::c3d::Int16);
+  SetNumber(file, "POINT", "SCALE", -scale, mocap::c3d::Float);
+  SetNumber(file, "POINT", "RATE", rate, mocap::c3d::Float);
+  SetNumber(file, "POINT", "FRAMES", static_cast<double>(F),
+    F <= 32767 ? mocap::c3d::Int16 : mocap::c3d::Float);
+  if (F > 65535 || file.Find("POINT", "LONG_FRAMES"))
+  {
+    // Cortex and QTM store the count again as a float POINT:LONG_FRAMES, which readers prefer
+    // to POINT:FRAMES: a stale one would make the written file read back with the old count.
+    SetNumber(file, "POINT", "LONG_FRAMES", static_cast<double>(F), mocap::c3d::Float);
+  }
+  SetStringList(file, "POINT", "LABELS", view.JointNames());
+  {
+    const std::string units = vtkMocapTake::GetUnits(take);
+    if (file.ConcatenatedStrings("POINT", "UNITS") != std::vector<std::string>{ units })
+    {
+      file.Ensure("POINT", "UNITS").SetString(units);
+    }
+  }
+  {
+    // The take's up axis as POINT:Y_SCREEN ("+Y", "-Z", ...), which the reader turns back into
+    // UpAxis. A file without it reads as Z up, so it is added only for another axis.
+    const std::string up = vtkMocapTake::GetUpAxis(take);
+    const std::string screen = up.empty() || up[0] == '+' || up[0] == '-' ? up : "+" + up;
+    const bool present = file.Find("POINT", "Y_SCREEN") != nullptr;
+    if (screen.size() == 2 && (present ? file.ConcatenatedStrings("POINT", "Y_SCREEN") !=
+                                  std::vector<std::string>{ screen }
+                                       : screen != "+Z"))
+    {
+      file.Ensure("POINT", "Y_SCREEN").SetString(screen);
+      if (!file.Find("POINT", "X_SCREEN"))
+      {
+        file.Ensure("POINT", "X_SCREEN").SetString(screen[1] == 'X' ? "+Y" : "+X");
+      }
+    }
+  }
+  if (F > 65535 || last > 65535 || file.Find("TRIAL", "ACTUAL_START_FIELD") ||
+    file.Find("TRIAL", "ACTUAL_END_FIELD"))
+  {
+    SetTrialField(file, "ACTUAL_START_FIELD", first);
+    SetTrialField(file, "ACTUAL_END_FIELD", F > 0 ? last : first);
+  }
+}
+
+// The ANALOG group describing the channels as written (`S` samples per frame at `rate`).
+void DescribeAnalog(File& file, vtkTable* analog, const AnalogChannels& channels, double rate)
+{
+  const std::size_t C = channels.Columns.size();
+  const std::size_t S = channels.SamplesPerFrame;
+  const std::vector<std::string>& channelNames = channels.Names;
+  // The source's scaling is kept when the channels are the same ones.
+  const bool sameChannels = C > 0 &&
+    static_cast<std::size_t>(std::max(0.0, file.Number("ANALOG", "USED", 0.0))) == C &&
+    file.Find("ANALOG", "SCALE") && file.Find("ANALOG", "SCALE")->Count() >= C &&
+    file.Find("ANALOG", "OFFSET") && file.Find("ANALOG", "OFFSET")->Count() >= C;
+  SetNumber(file, "ANALOG", "USED", static_cast<double>(C), mocap::c3d::Int16);
+  if (C > 0)
+  {
+    SetNumber(file, "ANALOG", "RATE", static_cast<double>(S) * rate, mocap::c3d::Float);
+    SetStringList(file, "ANALOG", "LABELS", channelNames, true);
+    if (!sameChannels)
+    {
+      SetNumber(file, "ANALOG", "GEN_SCALE", 1.0, mocap::c3d::Float);
+      file.Ensure("ANALOG", "SCALE").SetFloat(std::vector<float>(C, 1.0f));
+      file.Ensure("ANALOG", "OFFSET").SetInt16(std::vector<int>(C, 0));
+      if (C == 1)
+      {
+        file.Find("ANALOG", "SCALE")->Dimensions = { 1 };
+        file.Find("ANALOG", "OFFSET")->Dimensions = { 1 };
+      }
+      const auto units = StringValues(analog->GetFieldData(), "Units");
+      if (units.size() == C)
+      {
+        SetStringList(file, "ANALOG", "UNITS", units);
+      }
+    }
+  }
+}
+
+// Events of a take that did not come from a C3D file go into an EVENT group.
+void AddEventGroup(File& file, vtkFieldData* fd)
+{
+  const auto eventLabels = StringValues(fd, "EventLabels");
+  auto* eventTimes = vtkDataArray::SafeDownCast(fd->GetAbstractArray("EventTimes"));
+  if (eventTimes && file.Head.EventCount == 0 && !file.Find("EVENT", "TIMES") &&
+    eventTimes->GetNumberOfTuples() > 0 && eventTimes->GetNumberOfTuples() <= 255)
+  {
+    const vtkIdType n = eventTimes->GetNumberOfTuples();
+    std::vector<float> times;
+    std::vector<std::string> labels = eventLabels, contexts = StringValues(fd, "EventContexts");
+    labels.resize(n);
+    contexts.resize(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      times.push_back(0.0f);
+      times.push_back(static_cast<float>(eventTimes->GetTuple1(i)));
+    }
+    SetNumber(file, "EVENT", "USED", static_cast<double>(n), mocap::c3d::Int16);
+    Record& t = file.Ensure("EVENT", "TIMES");
+    t.SetFloat(times);
+    t.Dimensions = { 2, static_cast<int>(n) };
+    SetStringList(file, "EVENT", "LABELS", labels);
+    SetStringList(file, "EVENT", "CONTEXTS", contexts);
+  }
+}
 } // namespace
 
 vtkMocapC3DWriter::vtkMocapC3DWriter()
@@ -234,46 +423,13 @@ bool vtkMocapC3DWriter::WriteFile(vtkPolyData* take, vtkTable* analog, std::stri
     return false;
   }
 
-  // Analog channels: every column but a leading Time column.
-  std::vector<vtkDataArray*> columns;
-  std::vector<std::string> channelNames;
-  std::size_t S = 0;
-  if (analog)
+  AnalogChannels channels;
+  if (!GatherAnalogChannels(analog, F, channels, error))
   {
-    for (vtkIdType c = 0; c < analog->GetNumberOfColumns(); ++c)
-    {
-      vtkAbstractArray* a = analog->GetColumn(c);
-      const char* name = analog->GetColumnName(c);
-      if (c == 0 && name && std::string(name) == "Time")
-      {
-        continue;
-      }
-      auto* d = vtkDataArray::SafeDownCast(a);
-      if (!d || d->GetNumberOfComponents() != 1)
-      {
-        error = "analog column " + std::to_string(c) + " is not a one-component numeric array";
-        return false;
-      }
-      columns.push_back(d);
-      channelNames.push_back(name ? name : "");
-    }
-    const std::size_t rows = static_cast<std::size_t>(analog->GetNumberOfRows());
-    if (!columns.empty() && rows > 0)
-    {
-      if (F == 0 || rows % F != 0)
-      {
-        error = "the analog table has " + std::to_string(rows) +
-          " rows, not a whole multiple of the take's " + std::to_string(F) + " frames";
-        return false;
-      }
-      S = rows / F;
-    }
-    else
-    {
-      columns.clear();
-      channelNames.clear();
-    }
+    return false;
   }
+  const std::vector<vtkDataArray*>& columns = channels.Columns;
+  const std::size_t S = channels.SamplesPerFrame;
   const std::size_t C = columns.size();
   if (C * S > 65535)
   {
@@ -282,124 +438,14 @@ bool vtkMocapC3DWriter::WriteFile(vtkPolyData* take, vtkTable* analog, std::stri
     return false;
   }
 
-  // POINT: scale magnitude kept from the source (residuals are in its units).
-  double scale = std::fabs(file.Number("POINT", "SCALE", 0.0));
-  if (!(scale > 0) || !std::isfinite(scale))
-  {
-    double maxAbs = 0.0;
-    for (std::size_t k = 0; k < F * P; ++k)
-    {
-      if (valid[k])
-      {
-        for (int i = 0; i < 3; ++i)
-        {
-          if (std::isfinite(xyz[3 * k + i]))
-          {
-            maxAbs = std::max(maxAbs, std::fabs(xyz[3 * k + i]));
-          }
-        }
-      }
-    }
-    scale = maxAbs > 0 ? maxAbs / 32000.0 : 1.0;
-  }
+  const double scale = PointScale(file, xyz, valid, F * P);
   const std::uint32_t first = static_cast<std::uint32_t>(
     std::max<long long>(1, std::llround(view.StartTime() * rate) + 1));
   const std::uint64_t last = static_cast<std::uint64_t>(first) + F - 1;
 
-  SetNumber(file, "POINT", "USED", static_cast<double>(P), mocap::c3d::Int16);
-  SetNumber(file, "POINT", "SCALE", -scale, mocap::c3d::Float);
-  SetNumber(file, "POINT", "RATE", rate, mocap::c3d::Float);
-  SetNumber(file, "POINT", "FRAMES", static_cast<double>(F),
-    F <= 32767 ? mocap::c3d::Int16 : mocap::c3d::Float);
-  if (F > 65535 || file.Find("POINT", "LONG_FRAMES"))
-  {
-    // Cortex and QTM store the count again as a float POINT:LONG_FRAMES, which readers prefer
-    // to POINT:FRAMES: a stale one would make the written file read back with the old count.
-    SetNumber(file, "POINT", "LONG_FRAMES", static_cast<double>(F), mocap::c3d::Float);
-  }
-  SetStringList(file, "POINT", "LABELS", view.JointNames());
-  {
-    const std::string units = vtkMocapTake::GetUnits(take);
-    if (file.ConcatenatedStrings("POINT", "UNITS") != std::vector<std::string>{ units })
-    {
-      file.Ensure("POINT", "UNITS").SetString(units);
-    }
-  }
-  {
-    // The take's up axis as POINT:Y_SCREEN ("+Y", "-Z", ...), which the reader turns back into
-    // UpAxis. A file without it reads as Z up, so it is added only for another axis.
-    const std::string up = vtkMocapTake::GetUpAxis(take);
-    const std::string screen = up.empty() || up[0] == '+' || up[0] == '-' ? up : "+" + up;
-    const bool present = file.Find("POINT", "Y_SCREEN") != nullptr;
-    if (screen.size() == 2 && (present ? file.ConcatenatedStrings("POINT", "Y_SCREEN") !=
-                                  std::vector<std::string>{ screen }
-                                       : screen != "+Z"))
-    {
-      file.Ensure("POINT", "Y_SCREEN").SetString(screen);
-      if (!file.Find("POINT", "X_SCREEN"))
-      {
-        file.Ensure("POINT", "X_SCREEN").SetString(screen[1] == 'X' ? "+Y" : "+X");
-      }
-    }
-  }
-  if (F > 65535 || last > 65535 || file.Find("TRIAL", "ACTUAL_START_FIELD") ||
-    file.Find("TRIAL", "ACTUAL_END_FIELD"))
-  {
-    SetTrialField(file, "ACTUAL_START_FIELD", first);
-    SetTrialField(file, "ACTUAL_END_FIELD", F > 0 ? last : first);
-  }
-
-  // ANALOG: keep the source's scaling when the channels are the same ones.
-  const bool sameChannels = C > 0 &&
-    static_cast<std::size_t>(std::max(0.0, file.Number("ANALOG", "USED", 0.0))) == C &&
-    file.Find("ANALOG", "SCALE") && file.Find("ANALOG", "SCALE")->Count() >= C &&
-    file.Find("ANALOG", "OFFSET") && file.Find("ANALOG", "OFFSET")->Count() >= C;
-  SetNumber(file, "ANALOG", "USED", static_cast<double>(C), mocap::c3d::Int16);
-  if (C > 0)
-  {
-    SetNumber(file, "ANALOG", "RATE", static_cast<double>(S) * rate, mocap::c3d::Float);
-    SetStringList(file, "ANALOG", "LABELS", channelNames, true);
-    if (!sameChannels)
-    {
-      SetNumber(file, "ANALOG", "GEN_SCALE", 1.0, mocap::c3d::Float);
-      file.Ensure("ANALOG", "SCALE").SetFloat(std::vector<float>(C, 1.0f));
-      file.Ensure("ANALOG", "OFFSET").SetInt16(std::vector<int>(C, 0));
-      if (C == 1)
-      {
-        file.Find("ANALOG", "SCALE")->Dimensions = { 1 };
-        file.Find("ANALOG", "OFFSET")->Dimensions = { 1 };
-      }
-      const auto units = StringValues(analog->GetFieldData(), "Units");
-      if (units.size() == C)
-      {
-        SetStringList(file, "ANALOG", "UNITS", units);
-      }
-    }
-  }
-
-  // Events of a take that did not come from a C3D file go into an EVENT group.
-  const auto eventLabels = StringValues(fd, "EventLabels");
-  auto* eventTimes = vtkDataArray::SafeDownCast(fd->GetAbstractArray("EventTimes"));
-  if (eventTimes && file.Head.EventCount == 0 && !file.Find("EVENT", "TIMES") &&
-    eventTimes->GetNumberOfTuples() > 0 && eventTimes->GetNumberOfTuples() <= 255)
-  {
-    const vtkIdType n = eventTimes->GetNumberOfTuples();
-    std::vector<float> times;
-    std::vector<std::string> labels = eventLabels, contexts = StringValues(fd, "EventContexts");
-    labels.resize(n);
-    contexts.resize(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      times.push_back(0.0f);
-      times.push_back(static_cast<float>(eventTimes->GetTuple1(i)));
-    }
-    SetNumber(file, "EVENT", "USED", static_cast<double>(n), mocap::c3d::Int16);
-    Record& t = file.Ensure("EVENT", "TIMES");
-    t.SetFloat(times);
-    t.Dimensions = { 2, static_cast<int>(n) };
-    SetStringList(file, "EVENT", "LABELS", labels);
-    SetStringList(file, "EVENT", "CONTEXTS", contexts);
-  }
+  DescribePoints(file, take, view, scale, first, last);
+  DescribeAnalog(file, analog, channels, rate);
+  AddEventGroup(file, fd);
 
   mocap::c3d::Header& h = file.Head;
   h.PointCount = static_cast<std::uint16_t>(P);
