@@ -116,6 +116,13 @@ bool ResolveRange(const FramePosition& begin, const FramePosition& end, long lon
   {
     error = "range " + text + " is reversed (frames " + std::to_string(range.Begin) + " to " +
       std::to_string(range.End) + ")";
+    if (begin.Seconds != end.Seconds)
+    {
+      // "0:1s" mixes a frame with a time of the take's own clock, which need not start at 0.
+      error += ": " + PositionText(begin.Seconds ? end : begin) +
+        " is a frame number; seconds are the take's own time, which runs from " +
+        Number(startTime) + "s (write both ends in frames, or both with s)";
+    }
     return false;
   }
   if (range.Begin == range.End)

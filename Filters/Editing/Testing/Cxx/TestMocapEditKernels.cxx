@@ -28,6 +28,13 @@ TEST(MocapEditKernels, RangesInFramesAndSeconds)
   ASSERT_TRUE(ParseRange("300:200", a, b, error));
   EXPECT_FALSE(ResolveRange(a, b, 450, 0, 50, r, error));
   EXPECT_NE(error.find("reversed"), std::string::npos) << error;
+  // A frame and a time mixed, on a take whose clock starts at 3.52 s (QTM's first frame 705 at
+  // 200 Hz): 1 s is frame -504, so "0:1s" is reversed, and the message says why.
+  ASSERT_TRUE(ParseRange("0:1s", a, b, error));
+  EXPECT_FALSE(ResolveRange(a, b, 340, 3.52, 200, r, error));
+  EXPECT_NE(error.find("frames 0 to -504"), std::string::npos) << error;
+  EXPECT_NE(error.find("0 is a frame number"), std::string::npos) << error;
+  EXPECT_NE(error.find("runs from 3.52s"), std::string::npos) << error;
   ASSERT_TRUE(ParseRange("400:500", a, b, error));
   EXPECT_FALSE(ResolveRange(a, b, 450, 0, 50, r, error));
   EXPECT_NE(error.find("beyond the take's 450 frames"), std::string::npos) << error;
