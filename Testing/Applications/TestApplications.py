@@ -11,28 +11,10 @@ import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Support",
+                                "Python"))
 import bvh_reference  # noqa: E402
-
-BIN = os.environ["MOCAP_BIN_DIR"]
-SOURCE = os.environ["MOCAP_SOURCE_DIR"]
-CORPUS = os.environ.get("MOCAP_DATA_DIR", "")
-SAMPLE = os.path.join(SOURCE, "Data", "01_01.bvh")
-CORPUS_BVH = ["assimp-BVH/01_01.bvh", "bvh-python/test_mocapbank.bvh", "bvh_anim/test_simple.bvh",
-              "bvhio/example.bvh"]
-
-
-def run(*args):
-    return subprocess.run([os.path.join(BIN, args[0])] + list(args[1:]), capture_output=True,
-                          text=True, timeout=120)
-
-
-def bvh_files():
-    files = [SAMPLE]
-    if CORPUS:
-        files += [os.path.join(CORPUS, f) for f in CORPUS_BVH
-                  if os.path.exists(os.path.join(CORPUS, f))]
-    return files
+from app_testing import BIN, CORPUS, SAMPLE, bvh_files, run  # noqa: E402
 
 
 class Info(unittest.TestCase):

@@ -3,32 +3,16 @@ independent numpy BVH reader (bvh_reference.py) and the exit-status contract (0 
 1 bad input, 2 bad usage; a failed edit writes nothing)."""
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Support",
+                                "Python"))
 import bvh_reference  # noqa: E402
-
-BIN = os.environ["MOCAP_BIN_DIR"]
-SOURCE = os.environ["MOCAP_SOURCE_DIR"]
-CORPUS = os.environ.get("MOCAP_DATA_DIR", "")
-SAMPLE = os.path.join(SOURCE, "Data", "01_01.bvh")
-CORPUS_BVH = ["assimp-BVH/01_01.bvh", "bvh-python/test_mocapbank.bvh", "bvh_anim/test_simple.bvh",
-              "bvhio/example.bvh"]
-
-
-def run(*args):
-    return subprocess.run([os.path.join(BIN, args[0])] + list(args[1:]), capture_output=True,
-                          text=True, timeout=300)
-
-
-def corpus(relative):
-    path = os.path.join(CORPUS, relative) if CORPUS else ""
-    return path if path and os.path.exists(path) else None
+from app_testing import CORPUS_BVH, SAMPLE, corpus, run  # noqa: E402
 
 
 class BVHWrittenBack(unittest.TestCase):

@@ -3,8 +3,9 @@
 
 Usage: check_index_bvh.py FILE.bvh ANGLES.csv [--tolerance DEG] [--summary]
 
-Parses the BVH itself, runs forward kinematics (a joint's rotation is its rotation channels
-composed in file order; global = parent global * local), casts the roles of the body model
+Parses the BVH with the tests' one reference parser (Testing/Support/Python/bvh_reference.py:
+a joint's rotation is its rotation channels composed in file order; global = parent global *
+local), casts the roles of the body model
 from the joint names (CMU/MotionBuilder, Biovision, MocapBank dialects), builds the waist and
 back sensor frames by the rest-pose alignment (x = mean over frames of the left-minus-right
 hip or shoulder vector in the joint's local axes, orthogonalised against the up axis Y; y = up;
@@ -15,9 +16,14 @@ any differs by more than the tolerance (default 1e-6 degrees).
 """
 import argparse
 import math
+import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "..", "..", "..", "Testing", "Support", "Python"))
+import bvh_reference  # noqa: E402
 
 DIALECTS = [
     # name, waist, back candidates, (shoulder, elbow, hand, hip, knee, foot) for the left side
@@ -30,88 +36,6 @@ DIALECTS = [
 ]
 ROWS = ["RightHand", "LeftHand", "RightElbow", "LeftElbow", "Waist",
         "RightKnee", "LeftKnee", "RightFoot", "LeftFoot"]
-
-
-def parse_bvh(path):
-    tokens = open(path, "r", newline=None).read().split()
-    i = 0
-    joints = []  # dicts: name, parent, offset, channels
-    stack = []
-    while True:
-        t = tokens[i]
-        if t in ("ROOT", "JOINT"):
-            joints.append({"name": tokens[i + 1], "parent": stack[-1] if stack else -1,
-                           "offset": None, "channels": []})
-            i += 2
-        elif t == "End":
-            joints.append({"name": None, "parent": stack[-1], "offset": None, "channels": []})
-            i += 2
-        elif t == "{":
-            stack.append(len(joints) - 1)
-            i += 1
-        elif t == "}":
-            stack.pop()
-            i += 1
-        elif t == "OFFSET":
-            joints[stack[-1]]["offset"] = np.array([float(x) for x in tokens[i + 1:i + 4]])
-            i += 4
-        elif t == "CHANNELS":
-            n = int(tokens[i + 1])
-            joints[stack[-1]]["channels"] = tokens[i + 2:i + 2 + n]
-            i += 2 + n
-        elif t == "MOTION":
-            i += 1
-            break
-        else:
-            i += 1
-    assert tokens[i] == "Frames:"
-    frames = int(tokens[i + 1])
-    assert tokens[i + 2] == "Frame" and tokens[i + 3] == "Time:"
-    frame_time = float(tokens[i + 4])
-    values = np.array([float(x) for x in tokens[i + 5:]])
-    nch = sum(len(j["channels"]) for j in joints)
-    motion = values[: frames * nch].reshape(frames, nch)
-    return joints, motion, frame_time
-
-
-def axis_rotations(axis, degrees):
-    a = np.radians(degrees)
-    c, s = np.cos(a), np.sin(a)
-    n = len(a)
-    r = np.zeros((n, 3, 3))
-    k = "XYZ".index(axis)
-    i, j = [(1, 2), (2, 0), (0, 1)][k]
-    r[:, k, k] = 1
-    r[:, i, i] = c
-    r[:, j, j] = c
-    r[:, i, j] = -s
-    r[:, j, i] = s
-    return r
-
-
-def forward_kinematics(joints, motion):
-    frames = motion.shape[0]
-    pos = {}
-    rot = {}
-    col = 0
-    for index, j in enumerate(joints):
-        local_t = np.tile(j["offset"], (frames, 1))
-        local_r = np.tile(np.eye(3), (frames, 1, 1))
-        for ch in j["channels"]:
-            v = motion[:, col]
-            col += 1
-            if ch.endswith("position"):
-                local_t[:, "XYZ".index(ch[0])] += v
-            else:
-                local_r = local_r @ axis_rotations(ch[0], v)
-        p = j["parent"]
-        if p < 0:
-            pos[index], rot[index] = local_t, local_r
-        else:
-            pos[index] = pos[p] + np.einsum("fij,fj->fi", rot[p], local_t)
-            rot[index] = rot[p] @ local_r
-    names = {j["name"]: k for k, j in enumerate(joints) if j["name"]}
-    return names, pos, rot
 
 
 def right(name):
@@ -141,15 +65,17 @@ def aligned_frames(rot, lateral_world, up):
 
 
 def index_angles(path):
-    joints, motion, frame_time = parse_bvh(path)
-    names, pos, rot = forward_kinematics(joints, motion)
+    joints, motion, frame_time, _ = bvh_reference.parse(path)
+    positions, rotations = bvh_reference.forward_kinematics(joints, motion)
+    names = {j["name"]: k for k, j in enumerate(joints) if not j["end_site"]}
     dialect, waist, back, left = cast_roles(names)
-    P = lambda n: pos[names[n]]
+    P = lambda n: positions[:, names[n]]
+    rot = lambda n: rotations[:, names[n]]
     up = np.array([0.0, 1.0, 0.0])
     lsh, lel, lha, lhi, lkn, lfo = left
     rsh, rel, rha, rhi, rkn, rfo = [right(x) for x in left]
-    waist_frame = aligned_frames(rot[names[waist]], P(lhi) - P(rhi), up)
-    back_frame = aligned_frames(rot[names[back]], P(lsh) - P(rsh), up)
+    waist_frame = aligned_frames(rot(waist), P(lhi) - P(rhi), up)
+    back_frame = aligned_frames(rot(back), P(lsh) - P(rsh), up)
 
     def limb(a, b, frame):
         v = P(b) - P(a)

@@ -3,6 +3,8 @@ description, to check mocap-convert's CSV: the same joints, positions and orient
 
 It shares no code with the C++ reader: its own tokenizer, its own rotation matrices (built as
 products of elementary rotations in the file's channel order), its own quaternion extraction.
+The one reference BVH parser of the tests (the applications' tests, the motion index's
+independent check, the ParaView plugin's tests): import it, do not write another.
 """
 import numpy as np
 
@@ -28,13 +30,15 @@ def parse(path):
             while tokens[i] != "{":
                 name += " " + take()
             joints.append({"name": name, "parent": stack[-1] if stack else -1,
-                           "offset": np.zeros(3), "channels": [], "first": channel_count})
+                           "offset": np.zeros(3), "channels": [], "first": channel_count,
+                           "end_site": False})
             stack.append(len(joints) - 1)
         elif t == "End":
             take()  # Site
             parent = stack[-1]
             joints.append({"name": joints[parent]["name"] + "_End", "parent": parent,
-                           "offset": np.zeros(3), "channels": [], "first": channel_count})
+                           "offset": np.zeros(3), "channels": [], "first": channel_count,
+                           "end_site": True})
             stack.append(len(joints) - 1)
         elif t == "OFFSET":
             joints[stack[-1]]["offset"] = np.array([float(take()) for _ in range(3)])
