@@ -13,6 +13,7 @@ target_link_libraries(MocapApplicationSupport
     VTK::CommonExecutionModel
     VTK::IOCore
   PRIVATE
+    VTK::CommonMisc # vtkErrorCode
     MocapVTK::IOBVH
     MocapVTK::IOCSV
     VTK::IOImage)
