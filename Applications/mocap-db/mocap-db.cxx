@@ -470,7 +470,47 @@ int main(int argc, char** argv)
     }
     else if (list->parsed() || query->parsed())
     {
+      // The query index first (no catalog to decode); the catalog when the index is not the
+      // current catalog's.
       const auto t0 = std::chrono::steady_clock::now();
+      std::vector<mocap::db::IndexedTake> indexed;
+      bool used = false;
+      if (!mocap::db::SelectFromIndex(
+            dbPath, list->parsed() ? "" : expression, indexed, used, error))
+      {
+        throw UsageError(error);
+      }
+      if (used)
+      {
+        if (stats)
+        {
+          std::cerr << "query: query index read and select "
+                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+                         .count()
+                    << " s, " << indexed.size() << " matched\n";
+        }
+        if (json)
+        {
+          std::cout << mocap::db::IndexedTakesToJSON(indexed) << "\n";
+        }
+        else
+        {
+          std::vector<mocap::db::TakeRecord> rows(indexed.size());
+          std::vector<const mocap::db::TakeRecord*> pointers;
+          for (std::size_t i = 0; i < indexed.size(); ++i)
+          {
+            rows[i].Name = indexed[i].Name;
+            rows[i].Format = indexed[i].Format;
+            rows[i].Tags = indexed[i].Tags;
+            rows[i].Features.Frames = indexed[i].Frames;
+            rows[i].Features.FrameRate = indexed[i].FrameRate;
+            rows[i].Features.Duration = indexed[i].Duration;
+            pointers.push_back(&rows[i]);
+          }
+          PrintTable(pointers);
+        }
+        return;
+      }
       mocap::db::Database db;
       OpenOrThrow(db, dbPath);
       const auto t1 = std::chrono::steady_clock::now();

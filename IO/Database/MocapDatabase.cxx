@@ -3,6 +3,7 @@
 #include "MocapAtomicFile.h"
 #include "MocapHDF5File.h"
 #include "MocapMotionIndexKernels.h"
+#include "MocapTakeArrays.h"
 #include "vtkMocapBodyMap.h"
 #include "vtkMocapHDF5Reader.h"
 #include "vtkMocapHDF5Writer.h"
@@ -43,6 +44,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -462,6 +464,165 @@ std::string RecordsToJSON(const std::vector<const TakeRecord*>& records, int ind
   return array.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
+namespace
+{
+constexpr const char* QueryIndexFormat = "mocapvtk-database-query-index";
+constexpr int QueryIndexMajor = 1;
+
+// The catalog file's identity: a new catalog is a new file (renamed over the old one).
+json CatalogIdentity(const std::string& path, bool& ok)
+{
+  struct stat info;
+  ok = ::stat(path.c_str(), &info) == 0;
+  if (!ok)
+  {
+    return json();
+  }
+  return { { "device", static_cast<std::uint64_t>(info.st_dev) },
+    { "inode", static_cast<std::uint64_t>(info.st_ino) },
+    { "size", static_cast<std::uint64_t>(info.st_size) },
+    { "mtime_ns",
+      static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1000000000 + info.st_mtim.tv_nsec } };
+}
+
+// A record's `list --json` object as RecordsToJSON(..., 1) prints it inside the array.
+std::string IndentedRecord(const TakeRecord& r)
+{
+  const std::string text = RecordToJSON(r).dump(1, ' ', false, json::error_handler_t::replace);
+  std::string out = " ";
+  out.reserve(text.size() + text.size() / 16);
+  for (char c : text)
+  {
+    out += c;
+    if (c == '\n')
+    {
+      out += ' ';
+    }
+  }
+  return out;
+}
+} // namespace
+
+std::string IndexedTakesToJSON(const std::vector<IndexedTake>& takes)
+{
+  if (takes.empty())
+  {
+    return "[]";
+  }
+  std::string out = "[\n";
+  for (std::size_t i = 0; i < takes.size(); ++i)
+  {
+    out += takes[i].JSON;
+    out += i + 1 < takes.size() ? ",\n" : "\n";
+  }
+  return out + "]";
+}
+
+bool SelectFromIndex(const std::string& folder, const std::string& query,
+  std::vector<IndexedTake>& out, bool& used, std::string& error)
+{
+  out.clear();
+  used = false;
+  Query q;
+  if (!q.Parse(query, &IsQueryField, error))
+  {
+    error = "query: " + error;
+    return false;
+  }
+  bool ok = false;
+  const json identity = CatalogIdentity((fs::path(folder) / CatalogFile).string(), ok);
+  std::string bytes;
+  std::string why;
+  if (!ok || !ReadWholeFile((fs::path(folder) / QueryIndexFile).string(), bytes, why))
+  {
+    return true;
+  }
+  try
+  {
+    const json index = json::from_msgpack(bytes);
+    if (index.at("format").get<std::string>() != QueryIndexFormat ||
+      index.at("major").get<int>() != QueryIndexMajor || index.at("catalog") != identity)
+    {
+      return true;
+    }
+    const std::size_t n = index.at("takes").get<std::size_t>();
+    const json& numbers = index.at("numbers");
+    const json& texts = index.at("texts");
+    const json& records = index.at("json");
+    if (records.size() != n)
+    {
+      return true;
+    }
+    std::vector<std::pair<std::string, const json*>> numberColumns;
+    std::vector<std::pair<std::string, const json*>> textColumns;
+    for (const auto& item : numbers.items())
+    {
+      if (item.value().size() != n)
+      {
+        return true;
+      }
+      numberColumns.emplace_back(item.key(), &item.value());
+    }
+    for (const auto& item : texts.items())
+    {
+      if (item.value().size() != n)
+      {
+        return true;
+      }
+      textColumns.emplace_back(item.key(), &item.value());
+    }
+    std::vector<IndexedTake> found;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      QueryRecord record;
+      for (const auto& column : numberColumns)
+      {
+        const json& v = (*column.second)[i];
+        if (!v.is_null())
+        {
+          record.Numbers[column.first] = v.get<double>();
+        }
+      }
+      for (const auto& column : textColumns)
+      {
+        const json& v = (*column.second)[i];
+        if (!v.empty())
+        {
+          record.Texts[column.first] = v.get<std::vector<std::string>>();
+        }
+      }
+      if (!q.Matches(record))
+      {
+        continue;
+      }
+      IndexedTake take;
+      auto first = [&](const char* field) {
+        auto t = record.Texts.find(field);
+        return t == record.Texts.end() || t->second.empty() ? std::string() : t->second[0];
+      };
+      take.Name = first("name");
+      take.Format = first("format");
+      auto tags = record.Texts.find("tag");
+      if (tags != record.Texts.end())
+      {
+        take.Tags = tags->second;
+      }
+      take.Frames = static_cast<long long>(record.Numbers["frames"]);
+      take.FrameRate = record.Numbers["frame_rate"];
+      take.Duration = record.Numbers["duration"];
+      take.JSON = records[i].get<std::string>();
+      found.push_back(std::move(take));
+    }
+    out = std::move(found);
+    used = true;
+  }
+  catch (const json::exception&)
+  {
+    out.clear(); // damaged or foreign: the catalog is the truth
+  }
+  return true;
+}
+
 bool FileSHA256(const std::string& path, std::string& digest, std::string& error)
 {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -522,6 +683,21 @@ bool ComputeFeatures(vtkPolyData* take, TakeFeatures& features, std::vector<floa
   features.FrameRate = vtkMocapTake::GetFrameRate(take);
   features.StartTime = vtkMocapTake::GetStartTime(take);
   features.Duration = features.FrameRate > 0 ? features.Frames / features.FrameRate : 0.0;
+  // A take whose frames keep their own times (a TRC's Time column, which need not follow the
+  // rate: OpenSim's std_walking2_markers keeps every 10th row's time) lasts from its first
+  // time to its last.
+  auto* times = vtkDataArray::SafeDownCast(
+    take->GetFieldData()->GetAbstractArray(mocap::arrays::FrameTimes));
+  if (times && features.Frames > 0 && times->GetNumberOfTuples() == features.Frames &&
+    times->GetNumberOfComponents() == 1)
+  {
+    const double first = times->GetComponent(0, 0);
+    const double last = times->GetComponent(features.Frames - 1, 0);
+    if (std::isfinite(first) && std::isfinite(last) && last >= first)
+    {
+      features.Duration = last - first;
+    }
+  }
   if (auto* valid =
         vtkUnsignedCharArray::SafeDownCast(take->GetPointData()->GetArray("Valid")))
   {
@@ -1061,6 +1237,10 @@ bool Database::Commit(std::string& error)
   {
     return false;
   }
+  // The query index follows the catalog; a failure here leaves an index that no longer
+  // matches the catalog, which readers recognise and pass over.
+  std::string indexError;
+  this->WriteQueryIndex(indexError);
   std::error_code ec;
   for (const std::string& file : this->Removed)
   {
@@ -1069,6 +1249,72 @@ bool Database::Commit(std::string& error)
   this->Removed.clear();
   this->Dirty = false;
   return true;
+}
+
+bool Database::WriteQueryIndex(std::string& error) const
+{
+  bool ok = false;
+  const json identity = CatalogIdentity((fs::path(this->Folder) / CatalogFile).string(), ok);
+  if (!ok)
+  {
+    error = this->Folder + ": the catalog cannot be found after writing it";
+    return false;
+  }
+  const std::size_t n = this->Records.size();
+  json numbers = json::object();
+  json texts = json::object();
+  json records = json::array();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const QueryRecord q = MakeQueryRecord(this->Records[i]);
+    for (const auto& field : q.Numbers)
+    {
+      json& column = numbers[field.first];
+      if (column.is_null())
+      {
+        column = json::array();
+      }
+      while (column.size() < i)
+      {
+        column.push_back(nullptr);
+      }
+      column.push_back(field.second);
+    }
+    for (const auto& field : q.Texts)
+    {
+      json& column = texts[field.first];
+      if (column.is_null())
+      {
+        column = json::array();
+      }
+      while (column.size() < i)
+      {
+        column.push_back(json::array());
+      }
+      column.push_back(field.second);
+    }
+    records.push_back(IndentedRecord(this->Records[i]));
+  }
+  for (auto& column : numbers)
+  {
+    while (column.size() < n)
+    {
+      column.push_back(nullptr);
+    }
+  }
+  for (auto& column : texts)
+  {
+    while (column.size() < n)
+    {
+      column.push_back(json::array());
+    }
+  }
+  const json index = { { "format", QueryIndexFormat }, { "major", QueryIndexMajor },
+    { "catalog", identity }, { "takes", n }, { "numbers", numbers }, { "texts", texts },
+    { "json", records } };
+  const std::vector<std::uint8_t> bytes = json::to_msgpack(index);
+  return WriteText((fs::path(this->Folder) / QueryIndexFile).string(),
+    std::string(bytes.begin(), bytes.end()), error);
 }
 
 bool Database::Check(bool deep, std::vector<std::string>& damaged,

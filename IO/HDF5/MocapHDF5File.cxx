@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -689,6 +690,258 @@ bool ReadInt64Attribute(Id object, const char* name, std::int64_t& value, std::s
     return false;
   }
   return true;
+}
+
+bool WriteInt64ListAttribute(
+  Id object, const char* name, const std::vector<std::int64_t>& values, std::string& error)
+{
+  ErrorScope quiet;
+  if (!RemoveAttributeIfPresent(object, name, error))
+  {
+    return false;
+  }
+  const hsize_t count = values.size();
+  Handle space(H5Screate_simple(1, &count, nullptr));
+  Handle attribute(H5Acreate2(object, name, H5T_STD_I64LE, space.Get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attribute.Valid() ||
+    (count > 0 && H5Awrite(attribute.Get(), H5T_NATIVE_INT64, values.data()) < 0))
+  {
+    error = WithCause(std::string("cannot write attribute ") + Quote(name));
+    return false;
+  }
+  return true;
+}
+
+bool ReadInt64ListAttribute(Id object, const char* name, std::vector<std::int64_t>& values,
+  std::size_t maximumCount, std::string& error)
+{
+  ErrorScope quiet;
+  values.clear();
+  if (H5Aexists(object, name) <= 0)
+  {
+    error = std::string("attribute ") + Quote(name) + " is missing";
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  Handle attribute(H5Aopen(object, name, H5P_DEFAULT));
+  Handle type(attribute.Valid() ? H5Aget_type(attribute.Get()) : -1);
+  const hssize_t count = attribute.Valid() ? AttributeValues(attribute.Get()) : -1;
+  if (!type.Valid() || H5Tget_class(type.Get()) != H5T_INTEGER || count < 0 ||
+    static_cast<std::size_t>(count) > maximumCount)
+  {
+    error = std::string("attribute ") + Quote(name) + " is not a list of at most " +
+      std::to_string(maximumCount) + " integers";
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  values.resize(static_cast<std::size_t>(count));
+  if (count > 0 && H5Aread(attribute.Get(), H5T_NATIVE_INT64, values.data()) < 0)
+  {
+    values.clear();
+    error = WithCause(std::string("cannot read attribute ") + Quote(name));
+    return false;
+  }
+  return true;
+}
+
+bool ReadDoubleAttribute(Id object, const char* name, double& value, std::string& error)
+{
+  ErrorScope quiet;
+  if (H5Aexists(object, name) <= 0)
+  {
+    error = std::string("attribute ") + Quote(name) + " is missing";
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  Handle attribute(H5Aopen(object, name, H5P_DEFAULT));
+  Handle type(attribute.Valid() ? H5Aget_type(attribute.Get()) : -1);
+  if (!type.Valid() || H5Tget_class(type.Get()) != H5T_FLOAT ||
+    AttributeValues(attribute.Get()) != 1 ||
+    H5Aread(attribute.Get(), H5T_NATIVE_DOUBLE, &value) < 0)
+  {
+    error = std::string("attribute ") + Quote(name) + " is not one number";
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  return true;
+}
+
+namespace
+{
+// 10^k, exact as doubles for k <= 22.
+constexpr double DecimalPowers[MaximumDecimalExponent + 1] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5,
+  1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15 };
+// |q| stays below 2^52: q and 2q are exact in a double and an int64.
+constexpr double DecimalLimit = 4503599627370496.0;
+
+// Is v exactly q / 10^k for an integer q (as the division rounds it)? q in `q`.
+inline bool ExactAt(double v, int k, double& q)
+{
+  const double scaled = v * DecimalPowers[k];
+  if (!(std::fabs(scaled) < DecimalLimit))
+  {
+    return false;
+  }
+  q = std::nearbyint(scaled);
+  return q / DecimalPowers[k] == v;
+}
+
+template <typename T>
+bool DecodeDecimalT(const T* deltas, std::uint64_t rows, std::uint64_t columns,
+  const std::vector<std::int64_t>& exponents, double* out, int threads, std::string& error)
+{
+  if (exponents.size() != columns)
+  {
+    error = "the decimal encoding has " + std::to_string(exponents.size()) +
+      " exponents for " + std::to_string(columns) + " columns";
+    return false;
+  }
+  for (std::int64_t k : exponents)
+  {
+    if (k < 0 || k > MaximumDecimalExponent)
+    {
+      error = "the decimal encoding has exponent " + std::to_string(k) + " (expected 0 to " +
+        std::to_string(MaximumDecimalExponent) + ")";
+      return false;
+    }
+  }
+  // Split by columns: each column's running sum runs down all its rows.
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(columns)));
+  if (rows * columns < (1u << 16))
+  {
+    threads = 1;
+  }
+  std::atomic<bool> bad(false);
+  constexpr std::int64_t Bound = std::int64_t(1) << 53;
+  ParallelRanges(columns, threads,
+    [&](int, std::size_t begin, std::size_t end)
+    {
+      const std::size_t width = end - begin;
+      std::vector<std::uint64_t> running(width, 0); // unsigned: no overflow on damaged data
+      std::vector<double> scale(width);
+      for (std::size_t c = 0; c < width; ++c)
+      {
+        scale[c] = DecimalPowers[exponents[begin + c]];
+      }
+      for (std::uint64_t r = 0; r < rows; ++r)
+      {
+        const T* from = deltas + r * columns + begin;
+        double* to = out + r * columns + begin;
+        for (std::size_t c = 0; c < width; ++c)
+        {
+          running[c] += static_cast<std::uint64_t>(static_cast<std::int64_t>(from[c]));
+          const auto s = static_cast<std::int64_t>(running[c]);
+          if (s & 1)
+          {
+            to[c] = -0.0;
+            if (s != 1)
+            {
+              bad = true;
+            }
+          }
+          else
+          {
+            if (s >= Bound || s <= -Bound)
+            {
+              bad = true;
+            }
+            to[c] = static_cast<double>(s / 2) / scale[c];
+          }
+        }
+      }
+    });
+  if (bad)
+  {
+    error = "the decimal-encoded values leave the encoding's range (the file is damaged)";
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+bool EncodeDecimal(
+  const double* values, std::uint64_t rows, std::uint64_t columns, DecimalEncoding& out)
+{
+  out = DecimalEncoding();
+  if (rows == 0 || columns == 0)
+  {
+    return false;
+  }
+  // Pass 1: the fewest decimals of each column. A value exact at k decimals is exact at any
+  // larger k (q * 10^(k'-k) / 10^k' is the same real number, rounded the same way), so each
+  // value is first tried at the column's count so far.
+  std::vector<int> decimals(columns, 0);
+  double q = 0.0;
+  for (std::uint64_t r = 0; r < rows; ++r)
+  {
+    const double* row = values + r * columns;
+    for (std::uint64_t c = 0; c < columns; ++c)
+    {
+      const double v = row[c];
+      if (v == 0.0)
+      {
+        continue;
+      }
+      int k = decimals[c];
+      while (k <= MaximumDecimalExponent && !ExactAt(v, k, q))
+      {
+        ++k;
+      }
+      if (k > MaximumDecimalExponent)
+      {
+        return false;
+      }
+      decimals[c] = k;
+    }
+  }
+  // Pass 2: s = 2q (1 for -0.0), checked value by value, and its differences along columns.
+  out.Deltas.resize(static_cast<std::size_t>(rows * columns));
+  std::vector<std::int64_t> previous(columns, 0);
+  for (std::uint64_t r = 0; r < rows; ++r)
+  {
+    const double* row = values + r * columns;
+    std::int64_t* to = out.Deltas.data() + r * columns;
+    for (std::uint64_t c = 0; c < columns; ++c)
+    {
+      const double v = row[c];
+      std::int64_t s = 0;
+      if (v == 0.0)
+      {
+        s = std::signbit(v) ? 1 : 0;
+      }
+      else if (ExactAt(v, decimals[c], q))
+      {
+        s = 2 * static_cast<std::int64_t>(q);
+      }
+      else
+      {
+        out = DecimalEncoding();
+        return false;
+      }
+      const std::int64_t d = s - previous[c];
+      previous[c] = s;
+      to[c] = d;
+      if (d < std::numeric_limits<std::int32_t>::min() ||
+        d > std::numeric_limits<std::int32_t>::max())
+      {
+        out.FitsInt32 = false;
+      }
+    }
+  }
+  out.Exponents.assign(decimals.begin(), decimals.end());
+  return true;
+}
+
+bool DecodeDecimal(const std::int32_t* deltas, std::uint64_t rows, std::uint64_t columns,
+  const std::vector<std::int64_t>& exponents, double* out, int threads, std::string& error)
+{
+  return DecodeDecimalT(deltas, rows, columns, exponents, out, threads, error);
+}
+
+bool DecodeDecimal(const std::int64_t* deltas, std::uint64_t rows, std::uint64_t columns,
+  const std::vector<std::int64_t>& exponents, double* out, int threads, std::string& error)
+{
+  return DecodeDecimalT(deltas, rows, columns, exponents, out, threads, error);
 }
 
 Handle WriteNumericDataset(Id group, const std::string& name, Id nativeType, const void* data,

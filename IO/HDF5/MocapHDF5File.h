@@ -22,7 +22,7 @@ using Id = std::int64_t;
 
 /// The format version this code writes; a reader accepts any file of the same major version.
 constexpr int FormatMajor = 1;
-constexpr int FormatMinor = 0;
+constexpr int FormatMinor = 1;
 constexpr const char* FormatVersionAttribute = "mocapvtk_format_version";
 constexpr const char* TakesGroup = "takes";
 
@@ -50,6 +50,13 @@ constexpr const char* Tuples = "tuples";
 constexpr const char* Values = "values";
 constexpr const char* ComponentNames = "component_names";
 constexpr const char* Attribute = "attribute";
+// format 1.1 (Documentation/HDF5Schema.md, "Format 1.1: decimal numbers, derived arrays")
+constexpr const char* Encoding = "encoding";                  // "decimal" (or "bytes": strings)
+constexpr const char* DecimalEncoding = "decimal";
+constexpr const char* DecimalExponents = "decimal_exponents"; // int64 per column
+constexpr const char* Derived = "derived";                    // on an empty placeholder dataset
+constexpr const char* BVHForwardKinematics = "bvh_forward_kinematics";
+constexpr const char* LengthScale = "length_scale";           // double, on derived `points`
 } // namespace schema
 
 /// Owns one HDF5 identifier of any kind and closes it with the matching H5?close.
@@ -139,7 +146,51 @@ MOCAPVTKIOHDF5_EXPORT bool ReadStringListAttribute(
   Id object, const char* name, std::vector<std::string>& values, std::string& error);
 MOCAPVTKIOHDF5_EXPORT bool ReadInt64Attribute(
   Id object, const char* name, std::int64_t& value, std::string& error);
+MOCAPVTKIOHDF5_EXPORT bool WriteInt64ListAttribute(
+  Id object, const char* name, const std::vector<std::int64_t>& values, std::string& error);
+/// At most `maximumCount` values (more is a damaged file).
+MOCAPVTKIOHDF5_EXPORT bool ReadInt64ListAttribute(Id object, const char* name,
+  std::vector<std::int64_t>& values, std::size_t maximumCount, std::string& error);
+MOCAPVTKIOHDF5_EXPORT bool ReadDoubleAttribute(
+  Id object, const char* name, double& value, std::string& error);
 ///@}
+
+/// The largest number of decimals the decimal encoding uses (10^15 is exact as a double and
+/// 2 * 10^15 * |v| stays far inside int64 for every |v| the encoding accepts).
+constexpr int MaximumDecimalExponent = 15;
+
+/**
+ * Format 1.1's lossless decimal encoding of a rows x columns float64 array (row-major), for
+ * numbers that came from text with a few decimals (BVH channels, TRC coordinates). Column c
+ * gets the fewest decimals k_c (0..MaximumDecimalExponent) for which every value v of it is
+ * exactly q / 10^k_c with q an integer (|q| < 2^52), as an IEEE division gives it back; each
+ * value becomes s = 2q, or 1 for -0.0 (so the sign of zero survives); `Deltas` holds
+ * s[row] - s[row - 1] along each column (row 0: s itself), which deflate packs far better
+ * than the values. Returns false, leaving `out` empty, when any value (NaN, infinity, more
+ * decimals, full-precision results of arithmetic) is not such a number: such arrays are
+ * stored as doubles. Every value is checked to decode to the same 64 bits.
+ */
+struct DecimalEncoding
+{
+  std::vector<std::int64_t> Exponents; // k_c, one per column
+  std::vector<std::int64_t> Deltas;    // rows x columns
+  bool FitsInt32 = true;               // every delta fits int32: stored as int32
+};
+MOCAPVTKIOHDF5_EXPORT bool EncodeDecimal(
+  const double* values, std::uint64_t rows, std::uint64_t columns, DecimalEncoding& out);
+
+/**
+ * The reverse of EncodeDecimal: `deltas` (rows x columns, int32 or int64) and one exponent per
+ * column to `out` (rows x columns doubles), on up to `threads` threads (split by columns).
+ * Fails (with `error`) on an exponent outside 0..MaximumDecimalExponent or a running sum that
+ * leaves the encoding's range, which only a damaged file can hold.
+ */
+MOCAPVTKIOHDF5_EXPORT bool DecodeDecimal(const std::int32_t* deltas, std::uint64_t rows,
+  std::uint64_t columns, const std::vector<std::int64_t>& exponents, double* out, int threads,
+  std::string& error);
+MOCAPVTKIOHDF5_EXPORT bool DecodeDecimal(const std::int64_t* deltas, std::uint64_t rows,
+  std::uint64_t columns, const std::vector<std::int64_t>& exponents, double* out, int threads,
+  std::string& error);
 
 /// How a dataset is laid out on disk.
 struct StorageOptions

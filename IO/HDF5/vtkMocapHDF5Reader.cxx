@@ -1,10 +1,15 @@
 #include "vtkMocapHDF5Reader.h"
 
 #include "MocapHDF5File.h"
+#include "MocapHDF5Kinematics.h"
+#include "MocapParallel.h"
+#include "MocapSampleArrays.h"
+#include "MocapTakeArrays.h"
 #include "vtkMocapTake.h"
 
 #include "vtkBitArray.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
@@ -17,12 +22,14 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <hdf5.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <set>
 #include <sys/stat.h>
 #include <vector>
@@ -41,7 +48,60 @@ struct LoadedArray
   std::int64_t Index = 0;
   vtkSmartPointer<vtkAbstractArray> Array;
   std::string Role;
+  bool Derived = false; // format 1.1: allocated, to be recomputed (HDF5Schema.md)
 };
+
+// A numeric array of `components` x `tuples` values. The take's big double and byte arrays
+// come from AllocateSamples (huge pages: first touch of hundreds of MB is a large part of a
+// read); the rest from VTK.
+vtkSmartPointer<vtkDataArray> NewNumericArray(int type, int components, vtkIdType values)
+{
+  const vtkIdType tuples = values / components;
+  const bool whole = tuples * components == values;
+  if (whole && type == VTK_DOUBLE)
+  {
+    vtkNew<vtkDoubleArray> array;
+    mocap::AllocateSamples(array, components, tuples);
+    return array.Get();
+  }
+  if (whole && type == VTK_UNSIGNED_CHAR)
+  {
+    vtkNew<vtkUnsignedCharArray> array;
+    mocap::AllocateSamples(array, components, tuples);
+    return array.Get();
+  }
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+  if (array)
+  {
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfValues(values);
+  }
+  return array;
+}
+
+// Format 1.1's decimal encoding: integers in the file, doubles in memory.
+bool ReadDecimal(h5::Id d, const h5::DatasetShape& shape, vtkDataArray* array, std::string& error)
+{
+  std::vector<std::int64_t> exponents;
+  if (!h5::ReadInt64ListAttribute(d, h5::schema::DecimalExponents, exponents,
+        static_cast<std::size_t>(shape.Columns), error))
+  {
+    return false;
+  }
+  auto* out = static_cast<double*>(array->GetVoidPointer(0));
+  const int threads = mocap::DefaultThreads();
+  // Scratch for the integers, not zero-filled (a zero fill of tens of MB showed in profiles).
+  const std::size_t count = static_cast<std::size_t>(shape.Rows * shape.Columns);
+  if (shape.TypeSize == 4)
+  {
+    std::unique_ptr<std::int32_t[]> deltas(new std::int32_t[count]);
+    return h5::ReadNumericDataset(d, H5T_NATIVE_INT32, deltas.get(), error) &&
+      h5::DecodeDecimal(deltas.get(), shape.Rows, shape.Columns, exponents, out, threads, error);
+  }
+  std::unique_ptr<std::int64_t[]> deltas(new std::int64_t[count]);
+  return h5::ReadNumericDataset(d, H5T_NATIVE_INT64, deltas.get(), error) &&
+    h5::DecodeDecimal(deltas.get(), shape.Rows, shape.Columns, exponents, out, threads, error);
+}
 
 bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
                const char* expectedWhat, LoadedArray& out, std::string& error)
@@ -76,6 +136,73 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     return fail("implausible components " + std::to_string(components) + ", tuples " +
                 std::to_string(tuples) + " or values " + std::to_string(values));
   }
+  // Format 1.1: what this reader does not know is refused by name, never misread.
+  std::string derived;
+  std::string encoding;
+  if ((h5::HasAttribute(d, h5::schema::Derived) &&
+        !h5::ReadStringAttribute(d, h5::schema::Derived, derived, why)) ||
+    (h5::HasAttribute(d, h5::schema::Encoding) &&
+      !h5::ReadStringAttribute(d, h5::schema::Encoding, encoding, why)))
+  {
+    return fail(why);
+  }
+  if (!derived.empty())
+  {
+    if (derived != h5::schema::BVHForwardKinematics)
+    {
+      return fail("is derived by '" + derived +
+        "', which this reader does not know (the file is of a newer format: update MocapVTK)");
+    }
+    // A placeholder: no rows stored; the array is allocated here and recomputed by the reader.
+    if (type != VTK_DOUBLE || shape.TypeClass != h5::DatasetShape::Float || shape.Rows != 0 ||
+      shape.Columns != static_cast<std::uint64_t>(components) ||
+      tuples * components != values || (expectedTuples >= 0 && tuples != expectedTuples))
+    {
+      return fail("is a derived placeholder that is not an empty dataset of doubles with " +
+        std::to_string(components) + " columns for " + std::to_string(expectedTuples) +
+        " tuples");
+    }
+    try
+    {
+      out.Array = NewNumericArray(VTK_DOUBLE, static_cast<int>(components), values);
+    }
+    catch (const std::bad_alloc&)
+    {
+      return fail("not enough memory for " + std::to_string(values) + " values");
+    }
+    out.Derived = true;
+  }
+  else if (!encoding.empty() && !(type == VTK_STRING && encoding == "bytes"))
+  {
+    if (encoding != h5::schema::DecimalEncoding)
+    {
+      return fail("has encoding '" + encoding +
+        "', which this reader does not know (the file is of a newer format: update MocapVTK)");
+    }
+    if (type != VTK_DOUBLE || shape.TypeClass != h5::DatasetShape::Integer || !shape.Signed ||
+      (shape.TypeSize != 4 && shape.TypeSize != 8) ||
+      shape.Columns != static_cast<std::uint64_t>(components) ||
+      shape.Rows != static_cast<std::uint64_t>(tuples) || tuples * components != values ||
+      (expectedTuples >= 0 && tuples != expectedTuples))
+    {
+      return fail("is decimal-encoded but is not " + std::to_string(tuples) + " x " +
+        std::to_string(components) + " 32- or 64-bit integers for a double array");
+    }
+    vtkSmartPointer<vtkDataArray> array;
+    try
+    {
+      array = NewNumericArray(VTK_DOUBLE, static_cast<int>(components), values);
+    }
+    catch (const std::bad_alloc&)
+    {
+      return fail("not enough memory for " + std::to_string(values) + " values");
+    }
+    if (values > 0 && !ReadDecimal(d, shape, array, why))
+    {
+      return fail(why);
+    }
+    out.Array = array;
+  }
   // The dataset's own shape (already checked against its stored bytes) must be what the
   // attributes claim: tuples x components, or one column of values.
   const std::uint64_t rows = shape.Rows;
@@ -85,7 +212,11 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     rows * columns == static_cast<std::uint64_t>(values);
   const bool flat = columns == 1 && rows == static_cast<std::uint64_t>(values) &&
     static_cast<std::uint64_t>(tuples) == (rows + components - 1) / components;
-  if (!whole && !flat)
+  if (out.Array)
+  {
+    // derived or decoded above
+  }
+  else if (!whole && !flat)
   {
     return fail("its shape " + std::to_string(rows) + " x " + std::to_string(columns) +
                 " disagrees with its attributes (" + std::to_string(tuples) + " tuples of " +
@@ -97,7 +228,10 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
                 std::to_string(expectedTuples));
   }
 
-  if (type == VTK_STRING)
+  if (out.Array)
+  {
+  }
+  else if (type == VTK_STRING)
   {
     if (shape.TypeClass != h5::DatasetShape::String && shape.TypeClass != h5::DatasetShape::Bytes)
     {
@@ -150,14 +284,19 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     }
     else
     {
-      auto array =
-        vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(static_cast<int>(type)));
+      vtkSmartPointer<vtkDataArray> array;
+      try
+      {
+        array = NewNumericArray(static_cast<int>(type), static_cast<int>(components), values);
+      }
+      catch (const std::bad_alloc&)
+      {
+        return fail("not enough memory for " + std::to_string(values) + " values");
+      }
       if (!array)
       {
         return fail("has unsupported vtk_data_type " + std::to_string(type));
       }
-      array->SetNumberOfComponents(static_cast<int>(components));
-      array->SetNumberOfValues(values);
       if (values > 0 && !h5::ReadNumericDataset(d, nativeType, array->GetVoidPointer(0), why))
       {
         return fail(why);
@@ -210,9 +349,11 @@ int AttributeTypeFromName(const std::string& name)
   return -1;
 }
 
-// Reads every array of `groupName` in `parent` into `fd` in their written order.
+// Reads every array of `groupName` in `parent` into `fd` in their written order; the names
+// of derived (format 1.1) arrays, still to be computed, go to `derived`.
 bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTuples,
-                    const char* expectedWhat, vtkFieldData* fd, std::string& error)
+                    const char* expectedWhat, vtkFieldData* fd, std::string& error,
+                    std::vector<std::string>* derived = nullptr)
 {
   h5::ErrorScope quiet;
   H5O_info_t info;
@@ -251,6 +392,16 @@ bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTupl
   auto* attributes = vtkDataSetAttributes::SafeDownCast(fd);
   for (const auto& loaded : arrays)
   {
+    if (loaded.Derived)
+    {
+      if (!derived)
+      {
+        error = std::string("group '") + groupName + "' holds a derived array, which only " +
+          "points and point data may be";
+        return false;
+      }
+      derived->push_back(loaded.Array->GetName() ? loaded.Array->GetName() : "");
+    }
     const int position = fd->AddArray(loaded.Array);
     const int role = AttributeTypeFromName(loaded.Role);
     if (attributes && role >= 0)
@@ -509,17 +660,35 @@ bool vtkMocapHDF5Reader::ReadTake(
   take->SetPoints(pointSet);
   this->UpdateProgress(0.4);
 
+  std::vector<std::string> derived;
   if (!ReadArrayGroup(group.Get(), h5::schema::PointData, points,
-                      "the take declares frames x joints =", take->GetPointData(), error))
+                      "the take declares frames x joints =", take->GetPointData(), error,
+                      &derived))
+  {
+    error = where + error;
+    return false;
+  }
+  this->UpdateProgress(0.7);
+  if (!ReadArrayGroup(group.Get(), h5::schema::FieldData, -1, "", take->GetFieldData(), error))
   {
     error = where + error;
     return false;
   }
   this->UpdateProgress(0.8);
-  if (!ReadArrayGroup(group.Get(), h5::schema::FieldData, -1, "", take->GetFieldData(), error))
+  // Format 1.1: points and Orientation recomputed from the BVH channels, both or neither.
+  if (coordinates.Derived || !derived.empty())
   {
-    error = where + error;
-    return false;
+    double scale = 0.0;
+    h5::Handle pointsDataset(H5Dopen2(group.Get(), h5::schema::Points, H5P_DEFAULT));
+    if (!coordinates.Derived || derived.size() != 1 || derived[0] != mocap::arrays::Orientation ||
+      !pointsDataset.Valid() ||
+      !h5::ReadDoubleAttribute(pointsDataset.Get(), h5::schema::LengthScale, scale, error) ||
+      !mocap::hdf5::ComputeBVHForwardKinematics(take, scale, this->GetEffectiveThreads(), error))
+    {
+      error = where + "cannot recompute its points and orientations from the BVH channels: " +
+        (error.empty() ? "only points and Orientation, together, can be derived" : error);
+      return false;
+    }
   }
   const std::string invalid = vtkMocapTake::Validate(take);
   if (!invalid.empty())

@@ -2,6 +2,9 @@
 
 #include "MocapAtomicFile.h"
 #include "MocapHDF5File.h"
+#include "MocapHDF5Kinematics.h"
+#include "MocapParallel.h"
+#include "MocapTakeArrays.h"
 #include "vtkMocapTake.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -38,23 +41,26 @@ namespace h5 = mocap::hdf5;
 class ArrayGroupWriter
 {
 public:
-  ArrayGroupWriter(h5::Id group, const h5::StorageOptions& options)
+  /// `decimal`: store float64 arrays of short decimals with format 1.1's decimal encoding.
+  ArrayGroupWriter(h5::Id group, const h5::StorageOptions& options, bool decimal)
     : Group(group)
     , Options(options)
+    , Decimal(decimal)
   {
   }
 
-  /// `link`: the dataset's name, or "" to name it after the array.
+  /// `link`: the dataset's name, or "" to name it after the array. `derived`: not stored, only
+  /// described by an empty placeholder dataset with attribute `derived` = this value.
   bool Write(vtkAbstractArray* array, int index, int attributeRole, std::string& error,
-    const std::string& link = std::string())
+    const std::string& link = std::string(), const char* derived = nullptr)
   {
     return this->WriteAs(link.empty() ? this->LinkName(array, index) : link, array, index,
-      attributeRole, error);
+      attributeRole, error, derived);
   }
 
 private:
   bool WriteAs(const std::string& link, vtkAbstractArray* array, int index, int attributeRole,
-    std::string& error)
+    std::string& error, const char* derived)
   {
     const int type = array->GetDataType();
     const int components = array->GetNumberOfComponents();
@@ -69,7 +75,13 @@ private:
       "' (" + array->GetClassName() + ")";
 
     h5::Handle dataset;
-    if (auto* strings = vtkStringArray::SafeDownCast(array))
+    h5::DecimalEncoding decimal;
+    if (derived)
+    {
+      dataset = h5::WriteNumericDataset(
+        this->Group, link, H5T_NATIVE_DOUBLE, nullptr, 0, columns, this->Options, error);
+    }
+    else if (auto* strings = vtkStringArray::SafeDownCast(array))
     {
       std::vector<std::string> texts(static_cast<std::size_t>(values));
       for (vtkIdType i = 0; i < values; ++i)
@@ -102,8 +114,33 @@ private:
         contiguous = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
         contiguous->DeepCopy(data);
       }
-      dataset = h5::WriteNumericDataset(this->Group, link, nativeType,
-        values > 0 ? contiguous->GetVoidPointer(0) : nullptr, rows, columns, this->Options, error);
+      // Short decimals (numbers that came from text) as integers: exact, and several times
+      // smaller once deflated. Small arrays are not worth it.
+      const bool tryDecimal = this->Decimal && type == VTK_DOUBLE && whole && values >= 16;
+      if (tryDecimal &&
+        h5::EncodeDecimal(static_cast<const double*>(contiguous->GetVoidPointer(0)), rows,
+          columns, decimal))
+      {
+        if (decimal.FitsInt32)
+        {
+          std::vector<std::int32_t> narrow(decimal.Deltas.begin(), decimal.Deltas.end());
+          decimal.Deltas = std::vector<std::int64_t>();
+          dataset = h5::WriteNumericDataset(this->Group, link, H5T_NATIVE_INT32, narrow.data(),
+            rows, columns, this->Options, error);
+        }
+        else
+        {
+          dataset = h5::WriteNumericDataset(this->Group, link, H5T_NATIVE_INT64,
+            decimal.Deltas.data(), rows, columns, this->Options, error);
+        }
+      }
+      else
+      {
+        decimal.Exponents.clear();
+        dataset = h5::WriteNumericDataset(this->Group, link, nativeType,
+          values > 0 ? contiguous->GetVoidPointer(0) : nullptr, rows, columns, this->Options,
+          error);
+      }
     }
     else
     {
@@ -128,6 +165,15 @@ private:
     if (ok && array->GetName())
     {
       ok = h5::WriteStringAttribute(d, h5::schema::Name, array->GetName(), error);
+    }
+    if (ok && derived)
+    {
+      ok = h5::WriteStringAttribute(d, h5::schema::Derived, derived, error);
+    }
+    if (ok && !decimal.Exponents.empty())
+    {
+      ok = h5::WriteStringAttribute(d, h5::schema::Encoding, h5::schema::DecimalEncoding, error) &&
+        h5::WriteInt64ListAttribute(d, h5::schema::DecimalExponents, decimal.Exponents, error);
     }
     if (ok && array->HasAComponentName())
     {
@@ -168,6 +214,7 @@ private:
 
   h5::Id Group;
   h5::StorageOptions Options;
+  bool Decimal = false;
   std::set<std::string> Used;
 };
 
@@ -214,10 +261,12 @@ private:
   h5::Id Id = -1;
 };
 
+// `derived`: the array (by pointer) stored as a placeholder, or null.
 bool WriteAttributes(h5::Id group, vtkFieldData* fd, vtkDataSetAttributes* attributes,
-  const h5::StorageOptions& options, std::string& error)
+  const h5::StorageOptions& options, bool decimal, std::string& error,
+  vtkAbstractArray* derived = nullptr)
 {
-  ArrayGroupWriter writer(group, options);
+  ArrayGroupWriter writer(group, options, decimal);
   for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
   {
     vtkAbstractArray* array = fd->GetAbstractArray(i);
@@ -226,7 +275,8 @@ bool WriteAttributes(h5::Id group, vtkFieldData* fd, vtkDataSetAttributes* attri
       continue;
     }
     const int role = attributes ? attributes->IsArrayAnAttribute(i) : -1;
-    if (!writer.Write(array, i, role, error))
+    if (!writer.Write(array, i, role, error, std::string(),
+          array == derived ? h5::schema::BVHForwardKinematics : nullptr))
     {
       return false;
     }
@@ -255,6 +305,7 @@ void vtkMocapHDF5Writer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << (this->Mode == AddTake ? "AddTake" : "ReplaceFile") << "\n";
   os << indent << "CompressionLevel: " << this->CompressionLevel << "\n";
   os << indent << "ChunkFrames: " << this->ChunkFrames << "\n";
+  os << indent << "Compact: " << this->Compact << "\n";
 }
 
 int vtkMocapHDF5Writer::FillInputPortInformation(int port, vtkInformation* info)
@@ -380,11 +431,11 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
   // takes the place of one of the same name, or goes last).
   h5::Handle oldFile;
   std::vector<std::string> oldTakes;
+  std::string oldVersion = "1.0";
   if (adding && atomic.TargetExisted())
   {
-    std::string version;
     std::string why;
-    oldFile = h5::OpenTakeFile(atomic.Target(), version, why);
+    oldFile = h5::OpenTakeFile(atomic.Target(), oldVersion, why);
     if (!oldFile.Valid())
     {
       error = "cannot add a take to it: it " + why;
@@ -415,8 +466,12 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
     return false;
   }
   h5::Handle root(H5Gopen2(file.Get(), "/", H5P_DEFAULT));
-  const std::string version =
-    std::to_string(h5::FormatMajor) + "." + std::to_string(h5::FormatMinor);
+  // Compact off writes format 1.0's layout, labelled 1.0 so that 1.0 readers read it, unless
+  // the takes it keeps from an existing file are of a later version.
+  const bool compact = this->Compact != 0 && this->CompressionLevel > 0;
+  const std::string version = compact || (!oldTakes.empty() && oldVersion != "1.0")
+    ? std::to_string(h5::FormatMajor) + "." + std::to_string(h5::FormatMinor)
+    : std::string("1.0");
   if (!h5::WriteStringAttribute(root.Get(), h5::FormatVersionAttribute, version, error) ||
     !h5::WriteStringAttribute(root.Get(), "mocapvtk_writer", this->GetClassName(), error))
   {
@@ -462,20 +517,38 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
     {
       return false;
     }
+    // Format 1.1: a BVH take's points and orientations are its channels' forward kinematics;
+    // when recomputing them gives the same bits, they are not stored (the reader recomputes
+    // them).
+    double scale = 1.0;
+    const bool derive =
+      compact && mocap::hdf5::IsBVHForwardKinematics(take, mocap::DefaultThreads(), scale);
+    vtkAbstractArray* derivedOrientation =
+      derive ? take->GetPointData()->GetAbstractArray(mocap::arrays::Orientation) : nullptr;
     // Points and point data: one chunk holds ChunkFrames whole frames.
     options.ChunkRows = static_cast<std::uint64_t>(this->ChunkFrames) * std::max(joints, 1);
     {
-      ArrayGroupWriter points(g, options);
-      if (!points.Write(take->GetPoints()->GetData(), 0, -1, error, h5::schema::Points))
+      ArrayGroupWriter points(g, options, compact);
+      if (!points.Write(take->GetPoints()->GetData(), 0, -1, error, h5::schema::Points,
+            derive ? h5::schema::BVHForwardKinematics : nullptr))
       {
         return false;
+      }
+      if (derive)
+      {
+        h5::Handle dataset(H5Dopen2(g, h5::schema::Points, H5P_DEFAULT));
+        if (!dataset.Valid() ||
+          !h5::WriteDoubleAttribute(dataset.Get(), h5::schema::LengthScale, scale, error))
+        {
+          return false;
+        }
       }
     }
     this->UpdateProgress(0.4);
     h5::Handle pointData = h5::CreateGroup(g, h5::schema::PointData, error);
     if (!pointData.Valid() ||
       !WriteAttributes(pointData.Get(), take->GetPointData(), take->GetPointData(), options,
-        error))
+        compact, error, derivedOrientation))
     {
       return false;
     }
@@ -483,7 +556,7 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
     options.ChunkRows = static_cast<std::uint64_t>(this->ChunkFrames);
     h5::Handle fieldData = h5::CreateGroup(g, h5::schema::FieldData, error);
     if (!fieldData.Valid() ||
-      !WriteAttributes(fieldData.Get(), take->GetFieldData(), nullptr, options, error))
+      !WriteAttributes(fieldData.Get(), take->GetFieldData(), nullptr, options, compact, error))
     {
       return false;
     }
@@ -495,7 +568,8 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
       h5::Handle columns = h5::CreateGroup(g, h5::schema::Analog, error);
       if (!columns.Valid() ||
         !h5::WriteInt64Attribute(columns.Get(), h5::schema::Rows, rows, error) ||
-        !WriteAttributes(columns.Get(), analog->GetRowData(), analog->GetRowData(), options, error))
+        !WriteAttributes(
+          columns.Get(), analog->GetRowData(), analog->GetRowData(), options, compact, error))
       {
         return false;
       }

@@ -25,6 +25,11 @@
  *   its place (the old file is copied into the new one, never modified in place).
  * - CompressionLevel: deflate level 0-9, default 4 (0: chunked but not compressed).
  * - ChunkFrames: frames per HDF5 chunk, default 1024.
+ * - Compact: 1 (default) writes format 1.1's compact storage: float64 arrays of short
+ *   decimals (BVH channels, TRC coordinates) as exact integers, and a BVH take's points and
+ *   orientations not at all when the reader's forward kinematics of its channels gives them
+ *   back bit for bit (the reader recomputes them). 0 writes format 1.0's layout (every array
+ *   as it is in memory; version "1.0", read by 1.0 readers). CompressionLevel 0 implies 0.
  */
 #ifndef vtkMocapHDF5Writer_h
 #define vtkMocapHDF5Writer_h
@@ -84,6 +89,13 @@ public:
   ///@}
 
   ///@{
+  /// Format 1.1's compact storage (1, the default) or format 1.0's layout (0).
+  vtkSetClampMacro(Compact, vtkTypeBool, 0, 1);
+  vtkGetMacro(Compact, vtkTypeBool);
+  vtkBooleanMacro(Compact, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// The analog channels (input port 1, optional).
   void SetAnalogData(vtkTable* analog);
   void SetAnalogConnection(vtkAlgorithmOutput* output);
@@ -107,6 +119,7 @@ protected:
   int Mode = ReplaceFile;
   int CompressionLevel = 4;
   int ChunkFrames = 1024;
+  vtkTypeBool Compact = 1;
 
 private:
   vtkMocapHDF5Writer(const vtkMocapHDF5Writer&) = delete;

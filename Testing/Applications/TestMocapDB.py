@@ -252,6 +252,28 @@ class Batch(unittest.TestCase):
                     self.assertIn("%d rank(s)" % ranks, m.stderr)
                     self.assertEqual(tree(out), reference)
 
+    def test_fill_fills_the_gaps(self):
+        # Vicon.c3d has 305 missing samples of 29,580 (mocap-info); the filled take has none,
+        # and says all 305 were filled (Valid 2).
+        vicon = os.path.join(CORPUS or "", "ezc3d-testFiles/Vicon.c3d")
+        if not CORPUS or not os.path.exists(vicon):
+            self.skipTest("corpus file not available (set MOCAP_DATA_DIR): Vicon.c3d")
+        db = os.path.join(self.tmp, "db-fill")
+        self.assertEqual(run("add", db, vicon).returncode, 0)
+        out = os.path.join(self.tmp, "filled")
+        r = run("batch", db, "fill", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        report = json.load(open(os.path.join(out, "batch.json")))
+        self.assertEqual([(e["name"], e["status"], e["output"]) for e in report],
+                         [("Vicon", "done", "Vicon.h5")])
+        before = subprocess.run([os.path.join(BIN, "mocap-info"), vicon], capture_output=True,
+                                text=True).stdout
+        after = subprocess.run([os.path.join(BIN, "mocap-info"), os.path.join(out, "Vicon.h5")],
+                               capture_output=True, text=True).stdout
+        self.assertRegex(before, r"missing samples\s+305 of 29580")
+        self.assertRegex(after, r"missing samples\s+0 of 29580")
+        self.assertRegex(after, r"filled samples\s+305 ")
+
     def test_figures_are_made_by_mocap_figure(self):
         if not os.path.exists(os.path.join(BIN, "mocap-figure")):
             self.skipTest("mocap-figure is not built")

@@ -28,3 +28,11 @@ if (TARGET MocapVTK::FiltersInterpolation)
     target_compile_definitions(BenchGapFill PRIVATE MOCAP_DATA_DIR_DEFAULT="${MOCAP_DATA_DIR}")
   endif ()
 endif ()
+# The take file against the BVH text (Documentation/HDF5Schema.md, "Performance"): a plain
+# program, so that each storage variant is written, checked bit for bit and timed in one run.
+if (TARGET MocapVTK::IOHDF5 AND TARGET MocapVTK::IOBVH)
+  add_executable(BenchHDF5Take BenchHDF5Take.cxx)
+  target_link_libraries(BenchHDF5Take PRIVATE MocapVTK::IOHDF5 MocapVTK::IOBVH MocapVTK::CommonCore)
+  set_target_properties(BenchHDF5Take PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/benchmarks")
+endif ()

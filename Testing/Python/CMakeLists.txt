@@ -2,7 +2,7 @@
 if (NOT MOCAP_WRAP_PYTHON)
   return ()
 endif ()
-foreach (test_name IN ITEMS TestMocapPythonPipeline TestMocapPythonDatabase)
+foreach (test_name IN ITEMS TestMocapPythonPipeline TestMocapPythonDatabase TestMocapPythonHDF5)
   add_test(NAME "Python.${test_name}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test_name}.py")
   set_tests_properties("Python.${test_name}" PROPERTIES

@@ -12,5 +12,6 @@ mocap_add_gtest(TestMocapTakeFeatures
   LABELS unit)
 mocap_add_gtest(TestMocapDatabase
   SOURCES TestMocapDatabase.cxx
-  LINK MocapVTK::IODatabase MocapVTK::IOBVH MocapVTK::CommonCore VTK::CommonDataModel
+  LINK MocapVTK::IODatabase MocapVTK::IOBVH MocapVTK::IOTRC MocapVTK::CommonCore
+    VTK::CommonDataModel
   LABELS unit)

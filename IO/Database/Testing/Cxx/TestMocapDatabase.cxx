@@ -2,6 +2,7 @@
 #include "MocapTestSupport.h"
 #include "vtkMocapBVHReader.h"
 #include "vtkMocapDatabase.h"
+#include "vtkMocapTRCReader.h"
 #include "vtkMocapTake.h"
 
 #include "vtkNew.h"
@@ -231,4 +232,81 @@ TEST(MocapDatabase, NotADatabase)
   EXPECT_FALSE(db.Open(folder, error));
   EXPECT_NE(error.find("damaged"), std::string::npos) << error;
   EXPECT_FALSE(Database::Create(folder, error));
+}
+
+// A TRC whose rows keep their own times: OpenSim's std_walking2_markers has 126 rows at
+// "250 Hz" whose times run 0, 0.04, ..., 4.992 s (MANIFEST.md): it lasts 4.992 s, not
+// 126 / 250 = 0.504 s.
+TEST(MocapDatabase, ADurationIsLastTimeMinusFirstTimeWhenFramesKeepTheirTimes)
+{
+  MOCAP_CORPUS_FILE_OR_SKIP(trc, "opensim-core/OpenSim/Common/Test/std_walking2_markers.trc");
+  vtkNew<vtkMocapTRCReader> reader;
+  reader->SetFileName(trc.c_str());
+  {
+    mocap::testing::ExpectVTKMessages expect; // "Time 0.04 is off the DataRate grid"
+    reader->Update();
+    EXPECT_NE(expect.Text().find("off the DataRate grid"), std::string::npos) << expect.Text();
+  }
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 126);
+  mocap::db::TakeFeatures features;
+  std::vector<float> series;
+  std::size_t rows = 0;
+  std::string error;
+  ASSERT_TRUE(mocap::db::ComputeFeatures(reader->GetOutput(), features, series, rows, error))
+    << error;
+  EXPECT_NEAR(features.FrameRate, 250.0, 1e-9);
+  EXPECT_NEAR(features.Duration, 4.992, 1e-9);
+}
+
+// The query index answers list and query as the catalog does (the same takes, the same JSON
+// text), and is passed over as soon as it is not the current catalog's.
+TEST(MocapDatabase, TheQueryIndexAnswersAsTheCatalogDoes)
+{
+  const std::string folder = FreshFolder("db-index");
+  Build(folder, true);
+  std::string error;
+  {
+    Database db;
+    ASSERT_TRUE(db.Open(folder, error)) << error;
+    ASSERT_TRUE(db.Lock(error)) << error;
+    ASSERT_TRUE(db.Tag("copy", { "gait", "left" }, false, error)) << error;
+    ASSERT_TRUE(db.Commit(error)) << error;
+  }
+  Database db;
+  ASSERT_TRUE(db.Open(folder, error)) << error;
+  ASSERT_EQ(db.Takes().size(), 2u);
+  for (const char* query : { "", "tag = gait", "duration > 20 and frame_rate >= 100",
+         "RightKnee.max > 1000", "not tag = left or name ~ 01", "format = C3D" })
+  {
+    std::vector<const mocap::db::TakeRecord*> expected;
+    ASSERT_TRUE(db.Select(query, expected, error)) << error;
+    std::vector<mocap::db::IndexedTake> indexed;
+    bool used = false;
+    ASSERT_TRUE(mocap::db::SelectFromIndex(folder, query, indexed, used, error)) << error;
+    ASSERT_TRUE(used) << query;
+    ASSERT_EQ(indexed.size(), expected.size()) << query;
+    for (std::size_t i = 0; i < indexed.size(); ++i)
+    {
+      EXPECT_EQ(indexed[i].Name, expected[i]->Name);
+      EXPECT_EQ(indexed[i].Frames, expected[i]->Features.Frames);
+      EXPECT_EQ(indexed[i].Tags, expected[i]->Tags);
+    }
+    EXPECT_EQ(mocap::db::IndexedTakesToJSON(indexed), mocap::db::RecordsToJSON(expected, 1))
+      << query;
+  }
+  std::vector<mocap::db::IndexedTake> indexed;
+  bool used = true;
+  EXPECT_FALSE(mocap::db::SelectFromIndex(folder, "durration > 3", indexed, used, error));
+  EXPECT_NE(error.find("durration"), std::string::npos) << error;
+
+  // A catalog the index was not made from (as when a writer died between the two renames).
+  const fs::path catalog = fs::path(folder) / mocap::db::CatalogFile;
+  fs::copy_file(catalog, catalog.string() + ".copy");
+  fs::rename(catalog.string() + ".copy", catalog);
+  ASSERT_TRUE(mocap::db::SelectFromIndex(folder, "", indexed, used, error)) << error;
+  EXPECT_FALSE(used);
+  // A damaged index is passed over too.
+  std::ofstream(fs::path(folder) / mocap::db::QueryIndexFile, std::ios::trunc) << "garbage";
+  ASSERT_TRUE(mocap::db::SelectFromIndex(folder, "", indexed, used, error)) << error;
+  EXPECT_FALSE(used);
 }

@@ -13,8 +13,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -137,4 +140,70 @@ TEST(MocapHDF5File, AFullDiskIsAnErrorAndACleanExitNotACrash)
     EXPECT_EQ(entry.path().filename().string().find(".full.h5.tmp"), std::string::npos)
       << "temporary file left: " << entry.path();
   }
+}
+
+namespace
+{
+std::uint64_t Bits(double v)
+{
+  std::uint64_t b;
+  std::memcpy(&b, &v, 8);
+  return b;
+}
+} // namespace
+
+// Format 1.1's decimal encoding, by hand: the fewest decimals per column, -0.0 kept, values
+// decoded to the same 64 bits, and anything that is not a short decimal refused.
+TEST(MocapHDF5File, DecimalEncodingIsExactAndRefusesWhatItCannotHold)
+{
+  // 3 rows x 4 columns: a BVH-like column, integers, one with -0.0, one with 15 decimals.
+  const double values[12] = { 9.3722, 0.0, -0.0, 1e-15, //
+    9.3728, 17.0, 0.5, 0.000000000000002, //
+    -12.3456, -3.0, -0.0, 0.123456789012345 };
+  mocap::hdf5::DecimalEncoding encoding;
+  ASSERT_TRUE(mocap::hdf5::EncodeDecimal(values, 3, 4, encoding));
+  EXPECT_EQ(encoding.Exponents, (std::vector<std::int64_t>{ 4, 0, 1, 15 }));
+  // s = 2q (1 for -0.0), differences down each column.
+  EXPECT_EQ(encoding.Deltas[0], 2 * 93722);
+  EXPECT_EQ(encoding.Deltas[4], 2 * 93728 - 2 * 93722);
+  EXPECT_EQ(encoding.Deltas[8], -2 * 123456 - 2 * 93728);
+  EXPECT_EQ(encoding.Deltas[2], 1);
+  EXPECT_EQ(encoding.Deltas[6], 10 - 1);
+  EXPECT_FALSE(encoding.FitsInt32); // 0.123456789012345 x 10^15 x 2
+  std::vector<double> decoded(12);
+  std::string error;
+  ASSERT_TRUE(mocap::hdf5::DecodeDecimal(
+    encoding.Deltas.data(), 3, 4, encoding.Exponents, decoded.data(), 2, error))
+    << error;
+  for (int i = 0; i < 12; ++i)
+  {
+    EXPECT_EQ(Bits(decoded[i]), Bits(values[i])) << "value " << i << ": " << values[i];
+  }
+  // The int32 form decodes the same.
+  const double small[4] = { 1.5, -0.25, 2.0, -0.0 };
+  ASSERT_TRUE(mocap::hdf5::EncodeDecimal(small, 2, 2, encoding));
+  EXPECT_TRUE(encoding.FitsInt32);
+  std::vector<std::int32_t> narrow(encoding.Deltas.begin(), encoding.Deltas.end());
+  ASSERT_TRUE(mocap::hdf5::DecodeDecimal(
+    narrow.data(), 2, 2, encoding.Exponents, decoded.data(), 1, error));
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(Bits(decoded[i]), Bits(small[i]));
+  }
+
+  // Not short decimals: stored as doubles instead.
+  for (double bad : { 1.0 / 3.0, std::nan(""), HUGE_VAL, 1e300, 0.1 + 0.2, 1e-16 })
+  {
+    const double column[2] = { 1.25, bad };
+    EXPECT_FALSE(mocap::hdf5::EncodeDecimal(column, 2, 1, encoding)) << bad;
+    EXPECT_TRUE(encoding.Deltas.empty());
+  }
+  // What only a damaged file holds: an exponent out of range, an odd sum that is not -0.0.
+  const std::vector<std::int64_t> tooMany = { 16 };
+  const std::int64_t one[1] = { 2 };
+  EXPECT_FALSE(mocap::hdf5::DecodeDecimal(one, 1, 1, tooMany, decoded.data(), 1, error));
+  EXPECT_NE(error.find("exponent 16"), std::string::npos) << error;
+  const std::int64_t odd[1] = { 3 };
+  EXPECT_FALSE(mocap::hdf5::DecodeDecimal(odd, 1, 1, { 0 }, decoded.data(), 1, error));
+  EXPECT_NE(error.find("damaged"), std::string::npos) << error;
 }

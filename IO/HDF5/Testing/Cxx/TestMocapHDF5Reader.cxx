@@ -1,8 +1,10 @@
 // vtkMocapHDF5Reader on bad input: each kind gives one error that names the file and the
 // problem, an error code, empty outputs and no crash. Plus versions and caching.
+#include "MocapHDF5File.h"
 #include "MocapHDF5TestTakes.h"
 #include "MocapTestRead.h"
 #include "MocapTestSupport.h"
+#include "vtkMocapBVHReader.h"
 #include "vtkMocapHDF5Reader.h"
 #include "vtkMocapHDF5Writer.h"
 #include "vtkMocapTake.h"
@@ -302,4 +304,107 @@ TEST(MocapHDF5Reader, RecoversAfterAnError)
   reader->Update();
   EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 10);
+}
+
+// Format 1.1 readers keep reading 1.0 files: a file written by the 1.0 writer (committed,
+// made from the committed 30-frame CMU 01_01 BVH by mocap-convert before format 1.1) reads
+// back as exactly the take the BVH reader makes of that BVH.
+TEST(MocapHDF5Reader, AFormat10FileIsRead)
+{
+  const std::string data = MOCAP_HDF5_TEST_DATA;
+  const std::string path = data + "/cmu-01_01-30-format-1.0.h5";
+  {
+    std::string version;
+    std::string error;
+    mocap::hdf5::Handle file = mocap::hdf5::OpenTakeFile(path, version, error);
+    ASSERT_TRUE(file.Valid()) << error;
+    EXPECT_EQ(version, "1.0");
+  }
+  vtkNew<vtkMocapHDF5Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  vtkNew<vtkMocapBVHReader> bvh;
+  bvh->SetFileName((data + "/cmu-01_01-30.bvh").c_str());
+  bvh->Update();
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(bvh->GetOutput()), 30);
+  vtkPolyData* take = reader->GetOutput();
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(take), 30);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfJoints(take), 38);
+  // SourceFile names the file each reader read; everything else is the same, byte for byte.
+  take->GetFieldData()->RemoveArray("SourceFile");
+  bvh->GetOutput()->GetFieldData()->RemoveArray("SourceFile");
+  EXPECT_EQ(CompareTakes(take, bvh->GetOutput()), "");
+}
+
+// A format 1.1 file whose points are recomputed from the BVH channels, damaged at random: a
+// clear error or the take, never a crash, a hang or a take that fails validation.
+TEST(MocapHDF5Reader, DamagedCompactBVHFilesGiveErrorsNotCrashes)
+{
+  vtkNew<vtkMocapBVHReader> bvh;
+  bvh->SetFileName((std::string(MOCAP_HDF5_TEST_DATA) + "/cmu-01_01-30.bvh").c_str());
+  bvh->Update();
+  const std::string source = TemporaryFile("compact_source.h5");
+  vtkNew<vtkMocapHDF5Writer> writer;
+  writer->SetInputData(bvh->GetOutput());
+  writer->SetFileName(source.c_str());
+  writer->SetChunkFrames(8);
+  ASSERT_EQ(writer->Write(), 1);
+  const std::string good = FileBytes(source);
+  ASSERT_FALSE(good.empty());
+  std::mt19937 random(2026);
+  int failures = 0;
+  for (int trial = 0; trial < 150; ++trial)
+  {
+    std::string bad = good;
+    const int flips = 1 + static_cast<int>(random() % 16);
+    for (int k = 0; k < flips; ++k)
+    {
+      bad[random() % bad.size()] = static_cast<char>(random() & 0xff);
+    }
+    const std::string path = WriteTemporaryFile("damaged_compact.h5", bad);
+    vtkNew<vtkMocapHDF5Reader> reader;
+    reader->SetFileName(path.c_str());
+    ExpectVTKMessages expect;
+    reader->Update();
+    if (reader->GetErrorCode() != vtkErrorCode::NoError)
+    {
+      ++failures;
+      EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+      EXPECT_NE(expect.Text().find(path), std::string::npos) << expect.Text();
+    }
+    else
+    {
+      EXPECT_EQ(vtkMocapTake::Validate(reader->GetOutput()), "");
+    }
+  }
+  EXPECT_GT(failures, 0);
+}
+
+// What a 1.1 reader does not know is refused by name, not misread.
+TEST(MocapHDF5Reader, UnknownDerivationOrEncodingIsRefused)
+{
+  vtkNew<vtkMocapBVHReader> bvh;
+  bvh->SetFileName((std::string(MOCAP_HDF5_TEST_DATA) + "/cmu-01_01-30.bvh").c_str());
+  bvh->Update();
+  const std::string path = TemporaryFile("unknown_derivation.h5");
+  vtkNew<vtkMocapHDF5Writer> writer;
+  writer->SetInputData(bvh->GetOutput());
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  ASSERT_TRUE(SetStringAttribute(path, "/takes/take/points", "derived", "spline_of_markers"));
+  Contains(ReadFails(path), "is derived by 'spline_of_markers', which this reader does not know");
+  ASSERT_EQ(writer->Write(), 1);
+  ASSERT_TRUE(
+    SetStringAttribute(path, "/takes/take/field_data/BVH:Motion", "encoding", "zigzag"));
+  Contains(ReadFails(path), "has encoding 'zigzag', which this reader does not know");
+  // The channels the points are recomputed from are gone: said so, no crash.
+  ASSERT_EQ(writer->Write(), 1);
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    ASSERT_GE(H5Ldelete(file, "/takes/take/field_data/BVH:Motion", H5P_DEFAULT), 0);
+    H5Fclose(file);
+  }
+  Contains(ReadFails(path), "cannot recompute its points and orientations from the BVH channels");
 }

@@ -2,9 +2,11 @@
 // the atomic write. Takes are built by hand (MocapHDF5TestTakes), so every expected value is
 // the value that was put in: the comparison is memcmp of the arrays' bytes, NaN payloads too.
 #include "MocapAtomicFile.h"
+#include "MocapHDF5File.h"
 #include "MocapHDF5TestTakes.h"
 #include "MocapTakeArrays.h"
 #include "MocapTestSupport.h"
+#include "vtkMocapBVHReader.h"
 #include "vtkMocapHDF5Reader.h"
 #include "vtkMocapHDF5Writer.h"
 #include "vtkMocapTake.h"
@@ -539,4 +541,129 @@ TEST(MocapHDF5Writer, FullDiskFailsCleanlyAndTheProcessExitsNormally)
     EXPECT_EQ(FileBytes(path), before);
     EXPECT_EQ(Leftovers(path), 0);
   }
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> ReadSmallBVH(const char* outputUnits = nullptr)
+{
+  vtkNew<vtkMocapBVHReader> reader;
+  reader->SetFileName((std::string(MOCAP_HDF5_TEST_DATA) + "/cmu-01_01-30.bvh").c_str());
+  if (outputUnits)
+  {
+    reader->SetFileUnits("cm");
+    reader->SetOutputUnits(outputUnits);
+  }
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  return reader->GetOutput();
+}
+
+struct StoredDataset
+{
+  hsize_t Rows = 0;
+  hsize_t Columns = 0;
+  H5T_class_t Class = H5T_NO_CLASS;
+  std::size_t Size = 0;
+  std::string Derived;
+  std::vector<std::int64_t> Exponents;
+};
+
+StoredDataset Inspect(const std::string& file, const std::string& path)
+{
+  StoredDataset out;
+  mocap::hdf5::Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  mocap::hdf5::Handle d(H5Dopen2(f.Get(), path.c_str(), H5P_DEFAULT));
+  mocap::hdf5::Handle space(H5Dget_space(d.Get()));
+  mocap::hdf5::Handle type(H5Dget_type(d.Get()));
+  hsize_t dims[2] = { 0, 0 };
+  H5Sget_simple_extent_dims(space.Get(), dims, nullptr);
+  out.Rows = dims[0];
+  out.Columns = dims[1];
+  out.Class = H5Tget_class(type.Get());
+  out.Size = H5Tget_size(type.Get());
+  std::string error;
+  if (mocap::hdf5::HasAttribute(d.Get(), "derived"))
+  {
+    mocap::hdf5::ReadStringAttribute(d.Get(), "derived", out.Derived, error);
+  }
+  if (mocap::hdf5::HasAttribute(d.Get(), "decimal_exponents"))
+  {
+    mocap::hdf5::ReadInt64ListAttribute(d.Get(), "decimal_exponents", out.Exponents, 1000, error);
+  }
+  return out;
+}
+
+std::string Version(const std::string& file)
+{
+  std::string version;
+  std::string error;
+  mocap::hdf5::Handle f = mocap::hdf5::OpenTakeFile(file, version, error);
+  return f.Valid() ? version : error;
+}
+} // namespace
+
+// Format 1.1 on a real BVH take (the committed first 30 frames of CMU 01_01): the channels
+// are stored as integers with 4 decimals, points and orientations as placeholders, and the
+// take read back is the BVH reader's take byte for byte.
+TEST(MocapHDF5Writer, ACompactBVHTakeStoresChannelsAndRecomputesThePoints)
+{
+  vtkSmartPointer<vtkPolyData> take = ReadSmallBVH();
+  const std::string path = TemporaryFile("compact_bvh.h5");
+  ASSERT_TRUE(Write(take, path));
+  EXPECT_EQ(Version(path), "1.1");
+  const StoredDataset points = Inspect(path, "/takes/take/points");
+  EXPECT_EQ(points.Rows, 0u);
+  EXPECT_EQ(points.Columns, 3u);
+  EXPECT_EQ(points.Derived, "bvh_forward_kinematics");
+  const StoredDataset orientation = Inspect(path, "/takes/take/point_data/Orientation");
+  EXPECT_EQ(orientation.Rows, 0u);
+  EXPECT_EQ(orientation.Derived, "bvh_forward_kinematics");
+  const StoredDataset motion = Inspect(path, "/takes/take/field_data/BVH:Motion");
+  EXPECT_EQ(motion.Rows, 30u);
+  EXPECT_EQ(motion.Columns, 96u);
+  EXPECT_EQ(motion.Class, H5T_INTEGER);
+  EXPECT_EQ(motion.Size, 4u);
+  ASSERT_EQ(motion.Exponents.size(), 96u);
+  // 01_01 writes 4 decimals ("9.3722"); a column that is 0 in every frame needs none.
+  EXPECT_EQ(motion.Exponents[0], 4);
+  EXPECT_EQ(*std::max_element(motion.Exponents.begin(), motion.Exponents.end()), 4);
+  EXPECT_EQ(CompareTakes(Read(path)->GetOutput(), take), "");
+
+  // The 1.0 layout of the same take is larger, and labelled 1.0.
+  const std::string plain = TemporaryFile("plain_bvh.h5");
+  vtkNew<vtkMocapHDF5Writer> writer;
+  writer->SetInputData(take);
+  writer->SetFileName(plain.c_str());
+  writer->CompactOff();
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_EQ(Version(plain), "1.0");
+  EXPECT_EQ(Inspect(plain, "/takes/take/points").Rows, 30u * 38u);
+  EXPECT_EQ(Inspect(plain, "/takes/take/field_data/BVH:Motion").Class, H5T_FLOAT);
+  EXPECT_LT(std::filesystem::file_size(path), std::filesystem::file_size(plain));
+  EXPECT_EQ(CompareTakes(Read(plain)->GetOutput(), take), "");
+}
+
+TEST(MocapHDF5Writer, ACompactBVHTakeInOtherUnitsKeepsItsScale)
+{
+  vtkSmartPointer<vtkPolyData> take = ReadSmallBVH("mm"); // cm in the file, x10
+  const std::string path = TemporaryFile("compact_bvh_mm.h5");
+  ASSERT_TRUE(Write(take, path));
+  EXPECT_EQ(Inspect(path, "/takes/take/points").Derived, "bvh_forward_kinematics");
+  EXPECT_EQ(CompareTakes(Read(path)->GetOutput(), take), "");
+}
+
+// A take whose points are no longer the channels' forward kinematics (one coordinate moved,
+// as an editing filter would) stores its points: nothing is recomputed that would differ.
+TEST(MocapHDF5Writer, AnEditedBVHTakeStoresItsPoints)
+{
+  vtkSmartPointer<vtkPolyData> take = ReadSmallBVH();
+  auto* points = vtkDoubleArray::SafeDownCast(take->GetPoints()->GetData());
+  points->SetComponent(17 * 38 + 5, 1, points->GetComponent(17 * 38 + 5, 1) + 1e-9);
+  const std::string path = TemporaryFile("edited_bvh.h5");
+  ASSERT_TRUE(Write(take, path));
+  const StoredDataset stored = Inspect(path, "/takes/take/points");
+  EXPECT_EQ(stored.Rows, 30u * 38u);
+  EXPECT_EQ(stored.Derived, "");
+  EXPECT_EQ(CompareTakes(Read(path)->GetOutput(), take), "");
 }
