@@ -3,6 +3,7 @@ set(classes
   vtkMocapJointLimits)
 
 set(nowrap_classes
+  MocapBodySegmentFrames
   MocapJointAngles
   MocapJointLimits)
 

@@ -1,8 +1,14 @@
 #include "vtkMocapJointAngles.h"
 
 #include "MocapBody.h"
+#include "MocapBodySegmentFrames.h"
 #include "MocapJointAngles.h"
 #include "MocapTakeView.h"
+#include "vtkMocapBodyJoints.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkSmartPointer.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
@@ -42,6 +48,46 @@ bool SkeletonRoles(const mocap::TakeView& view,
         roles[i] = view.JointIndex(source.Names[0]);
       }
     }
+  }
+  return true;
+}
+
+// The body model's roles of `take` (any marker set, IMU set or sensor rig Filters/Body
+// recognises) through vtkMocapBodyJoints, its messages kept for ours instead of printed.
+bool BodyFrames(vtkPolyData* take, mocap::kinematics::SegmentFrames& frames,
+                mocap::kinematics::SwingOnlySegments& swingOnly, std::string& error)
+{
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(take);
+  vtkNew<vtkMocapBodyJoints> joints;
+  joints->SetInputData(copy);
+  std::string messages;
+  vtkNew<vtkCallbackCommand> keep;
+  keep->SetClientData(&messages);
+  keep->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
+    {
+      auto* text = static_cast<std::string*>(clientData);
+      if (callData && text->empty())
+      {
+        *text = static_cast<const char*>(callData);
+      }
+    });
+  joints->AddObserver(vtkCommand::ErrorEvent, keep);
+  joints->AddObserver(vtkCommand::WarningEvent, keep);
+  joints->Update();
+  mocap::TakeView body;
+  if (!body.Bind(joints->GetOutput(), error) ||
+      !mocap::kinematics::BodySegmentFrames(body, frames, swingOnly, error))
+  {
+    // The filter's own message ends with the reason (after the class and source line prefix).
+    const std::size_t reason = messages.rfind("): ");
+    error = messages.empty() ? error : messages.substr(reason == std::string::npos ? 0 : reason + 3);
+    while (!error.empty() && (error.back() == '\n' || error.back() == ' '))
+    {
+      error.pop_back();
+    }
+    return false;
   }
   return true;
 }
@@ -92,6 +138,22 @@ int vtkMocapJointAngles::RequestData(vtkInformation*, vtkInformationVector** inp
       markerError = "no " + markerError + " markers";
     }
   }
+  mocap::kinematics::SwingOnlySegments swingOnly{};
+  std::string bodyError;
+  if (!done && this->Source != Skeleton)
+  {
+    // Any other marker set (or an IMU take, a sensor rig) through the body model's joint
+    // centres: flexion and ab-adduction of the limbs, no axial rotation.
+    done = BodyFrames(input, frames, swingOnly, bodyError);
+    if (done)
+    {
+      markerError.clear();
+    }
+    else
+    {
+      markerError += "; through the body model, " + bodyError;
+    }
+  }
   if (!done)
   {
     vtkErrorMacro("cannot find the segments of this take: "
@@ -100,7 +162,8 @@ int vtkMocapJointAngles::RequestData(vtkInformation*, vtkInformationVector** inp
                   << (markerError.empty() ? "" : "as markers, " + markerError));
     return 0;
   }
-  const std::vector<k::Angles> angles = k::ComputeAngles(frames);
+  std::vector<k::Angles> angles = k::ComputeAngles(frames);
+  k::ClearUndefinedRotations(swingOnly, frames.Frames, angles);
   const vtkIdType F = view.Frames();
   output->Initialize();
   vtkNew<vtkIdTypeArray> frame;

@@ -5,7 +5,11 @@
  * What goes in: a take. A skeleton with orientations (BVH) gives its segment frames through
  * its joints' orientations (the body map of Filters/Body finds which joint is which); a
  * Plug-in-Gait-style lower-body marker take gives pelvis, thigh, shank and foot frames from its
- * markers. What comes out: a vtkTable, one row per frame: `frame`, `time`, then
+ * markers; any other take the body model recognises (every built-in marker set, OpenSense IMUs,
+ * the sensor rig) gives them through vtkMocapBodyJoints' joint centres and waist and back
+ * frames (MocapBodySegmentFrames.h): flexion and ab-adduction of hips, knees, shoulders and
+ * elbows, no axial rotation (NaN: two points do not fix a segment's turn) and no ankle (the
+ * body's roles have no toe). What comes out: a vtkTable, one row per frame: `frame`, `time`, then
  * `<Joint>.flexion`, `<Joint>.abduction`, `<Joint>.rotation` in degrees for LeftHip, RightHip,
  * LeftKnee, RightKnee, LeftAnkle, RightAnkle, LeftShoulder, RightShoulder, LeftElbow,
  * RightElbow (flexion, abduction and internal rotation positive; ankle flexion is
