@@ -3,6 +3,7 @@
 // where a joint cannot be computed.
 #include "MocapApplication.h"
 #include "MocapAtomicFile.h"
+#include "MocapOutputs.h"
 #include "MocapTakeIO.h"
 #include "vtkMocapJointAngles.h"
 
@@ -58,11 +59,7 @@ int main(int argc, char** argv)
       {
         throw mocap::app::UsageError(output + ": OUT must be a .csv file");
       }
-      std::error_code ec;
-      if (output == input || std::filesystem::equivalent(input, output, ec))
-      {
-        throw mocap::app::UsageError(output + ": is the input file; refusing to overwrite it");
-      }
+      mocap::app::CheckOutputs({ input }, { output }, false, { "OUT" });
       mocap::app::LoadedTake loaded;
       std::string error;
       vtkNew<mocap::app::TerminalProgress> progress;

@@ -3,6 +3,7 @@
 #include "MocapApplication.h"
 #include "MocapAtomicFile.h"
 #include "MocapGapFill.h"
+#include "MocapOutputs.h"
 #include "MocapTakeIO.h"
 #include "vtkMocapGapFill.h"
 #include "vtkMocapJointLimits.h"
@@ -151,19 +152,9 @@ int main(int argc, char** argv)
         throw mocap::app::UsageError(output + ": cannot write '" + mocap::app::Extension(output) +
                                      "' files");
       }
-      std::error_code ec;
-      for (const std::string* out : { &output, &reportPath })
-      {
-        if (!out->empty() && (*out == input || std::filesystem::equivalent(input, *out, ec)))
-        {
-          throw mocap::app::UsageError(*out +
-                                       ": is the input file; mocap-fill never overwrites it");
-        }
-      }
-      if (!reportPath.empty() && reportPath == output)
-      {
-        throw mocap::app::UsageError(reportPath + ": the report and OUT must be different files");
-      }
+      // No output may be an input (IN, the limits file) or the other output.
+      mocap::app::CheckOutputs({ input, limits == "none" || limits == "default" ? "" : limits },
+                               { output, reportPath }, false, { "OUT", "--report" });
       mocap::app::LoadedTake loaded;
       std::string error;
       vtkNew<mocap::app::TerminalProgress> progress;

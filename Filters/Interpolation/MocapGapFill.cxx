@@ -6,12 +6,12 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -29,13 +29,24 @@ using Vec3 = Eigen::Vector3d;
 // value: the windowed spline equals the spline through all measured samples to rounding.
 constexpr int SplineKnotsPerSide = 40;
 // Hidden-stretch trials per gap for Method::Auto.
-constexpr int AutoTrials = 6;
-// Above 10 frames the spline must beat the others on the trials by this factor: a handful of
-// trials is noisy, and over the benchmark's takes PCA or rigid win at 20 frames and beyond.
-constexpr double AutoSplineHandicap = 1.25;
-// Up to 10 frames the others must beat the spline by this factor in squared error (the
-// benchmark: there the spline is within a few per cent of the best on most takes).
-constexpr double AutoShortHandicap = 1.5;
+constexpr int AutoTrials = 12;
+// Auto's candidates, blended with weights fitted on the trials.
+constexpr int AutoCandidates = 4;
+// The fourth: PCA with its residuals interpolated by the spline (PcaApply).
+const Method AutoMethods[AutoCandidates] = { Method::CubicSpline, Method::Pca, Method::Rigid,
+                                             Method::Pca };
+const char* const AutoNames[AutoCandidates] = { "spline", "pca", "rigid", "pca+spline" };
+// PCA with a residual spline: measured frames each side through which the residuals go.
+constexpr int PcaResidualKnots = 20;
+// ... tried by Auto on gaps of up to this many frames only: across longer gaps the spline of
+// the residuals can swing far from the data (one 40-frame gap of the benchmark: 20 times the
+// spline's error) while looking good on the trials.
+constexpr long long PcaResidualSplineGap = 20;
+// The blend's weights minimise w' (G + r diag(G)) w over the trials' error products G: the
+// ridge r keeps a few trials from over-fitting them.
+constexpr double AutoBlendRidge = 0.1;
+// PCA: at most this many training frames (evenly strided over the window around the gap).
+constexpr std::size_t PcaTrainingCap = 800;
 // Gaps up to this many frames are left to the spline by Auto without trials (the benchmark
 // shows every method within a few per cent of it there).
 constexpr long long AutoShortGap = 4;
@@ -49,6 +60,22 @@ struct Hidden
   int Joint = -1;
   long long First = 0;
   long long Last = -1;
+};
+
+/// The neighbours that carry a marker rigidly (Method::Rigid).
+struct RigidModel
+{
+  std::vector<int> Neighbours;
+};
+
+/// A PCA reconstruction of one joint from its predictors (Method::Pca).
+struct PcaModel
+{
+  std::vector<int> Predictors;
+  /// The target relative to the predictors' centroid c is Offset + Gain (p - c), p the
+  /// predictors' stacked coordinates (Gain 3 x 3np: the components' fit, unscaled).
+  Eigen::Vector3d Offset;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Gain;
 };
 
 class Filler
@@ -103,6 +130,24 @@ private:
              std::string& note) const;
   bool Pca(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
            std::string& note) const;
+  /// Rigid: the neighbours for a gap bounded by frames s and e.
+  bool RigidNeighbours(int j, long long s, long long e, const Hidden& h, RigidModel& model,
+                       std::string& note) const;
+  void RigidApply(const RigidModel& model, int j, long long first, long long last,
+                  Eigen::Matrix3Xd& out) const;
+  /// PCA: the predictors for a gap bounded by frames s and e, then the model trained on frames
+  /// near it (none inside `exclude`).
+  bool PcaPredictors(int j, long long s, long long e, const Hidden& h, PcaModel& model,
+                     std::string& note) const;
+  bool PcaTrain(int j, long long s, long long e, const Hidden& h,
+                const std::vector<Hidden>& exclude, PcaModel& model, std::string& note) const;
+  Eigen::RowVectorXd PcaRow(const PcaModel& model, int j, long long f, bool withTarget,
+                            Vec3& centroid) const;
+  Vec3 PcaReconstruct(const PcaModel& model, int j, long long f) const;
+  /// The reconstruction through the gap with its residuals at the ends blended out linearly,
+  /// or (residualSpline) the residuals around the gap interpolated by the spline.
+  void PcaApply(const PcaModel& model, int j, long long first, long long last, const Hidden& h,
+                bool residualSpline, Eigen::Matrix3Xd& out) const;
   /// The method for a gap; when it is one that was already run on the gap (PCA, Rigid), its
   /// fill is left in `out` and `filled` set.
   Method ChooseAuto(int j, long long first, long long last, std::string& note,
@@ -250,10 +295,10 @@ std::vector<long long> TrainingFrames(const Filler& filler, long long frames, in
   return picked;
 }
 
-bool Filler::Rigid(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
-                   std::string& note) const
+bool Filler::RigidNeighbours(int j, long long s, long long e, const Hidden& h, RigidModel& model,
+                             std::string& note) const
 {
-  const long long s = first - 1, e = last + 1;
+  model.Neighbours.clear();
   const std::vector<int> candidates = this->KnownThroughout(j, s, e);
   if (candidates.size() < 3)
   {
@@ -290,7 +335,7 @@ bool Filler::Rigid(int j, long long first, long long last, const Hidden& h, Eige
   std::sort(scores.begin(), scores.end(),
             [](const Score& a, const Score& b) { return a.Spread < b.Spread; });
   // Take the most rigid neighbours, skipping any nearly collinear with those taken.
-  std::vector<int> chosen;
+  std::vector<int>& chosen = model.Neighbours;
   for (const auto& sc : scores)
   {
     if (chosen.size() == 4)
@@ -312,37 +357,58 @@ bool Filler::Rigid(int j, long long first, long long last, const Hidden& h, Eige
   if (chosen.size() < 3)
   {
     note = "no 3 non-collinear neighbours keep their distances";
+    chosen.clear();
     return false;
   }
-  const auto n = static_cast<Eigen::Index>(chosen.size());
+  return true;
+}
+
+void Filler::RigidApply(const RigidModel& model, int j, long long first, long long last,
+                        Eigen::Matrix3Xd& out) const
+{
+  const long long s = first - 1, e = last + 1;
+  const auto n = static_cast<Eigen::Index>(model.Neighbours.size());
   auto cloud = [&](long long f)
   {
     Eigen::Matrix3Xd m(3, n);
     for (Eigen::Index i = 0; i < n; ++i)
     {
-      m.col(i) = this->P(f, chosen[static_cast<std::size_t>(i)]);
+      m.col(i) = this->P(f, model.Neighbours[static_cast<std::size_t>(i)]);
     }
     return m;
   };
   const Eigen::Matrix3Xd atS = cloud(s), atE = cloud(e);
-  const Vec3 xs = this->P(s, j), xe = this->P(e, j);
+  // The marker at e carried into frame s's placement of the neighbours: then one transform
+  // per gap frame (s -> k) carries both ends (for a rigid body exactly as e -> k would).
+  const Eigen::Matrix4d eToS = Eigen::umeyama(atE, atS, false);
+  const Vec3 xs = this->P(s, j);
+  const Vec3 xe = eToS.topLeftCorner<3, 3>() * this->P(e, j) + eToS.topRightCorner<3, 1>();
+  out.resize(3, last - first + 1);
   for (long long k = first; k <= last; ++k)
   {
-    const Eigen::Matrix3Xd now = cloud(k);
-    const Eigen::Matrix4d fromS = Eigen::umeyama(atS, now, false);
-    const Eigen::Matrix4d fromE = Eigen::umeyama(atE, now, false);
-    const Vec3 ps = fromS.topLeftCorner<3, 3>() * xs + fromS.topRightCorner<3, 1>();
-    const Vec3 pe = fromE.topLeftCorner<3, 3>() * xe + fromE.topRightCorner<3, 1>();
+    const Eigen::Matrix4d fromS = Eigen::umeyama(atS, cloud(k), false);
     const double t = T01(k, s, e);
-    out.col(k - first) = (1.0 - t) * ps + t * pe;
+    const Vec3 x = (1.0 - t) * xs + t * xe;
+    out.col(k - first) = fromS.topLeftCorner<3, 3>() * x + fromS.topRightCorner<3, 1>();
   }
+}
+
+bool Filler::Rigid(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
+                   std::string& note) const
+{
+  RigidModel model;
+  if (!this->RigidNeighbours(j, first - 1, last + 1, h, model, note))
+  {
+    return false;
+  }
+  this->RigidApply(model, j, first, last, out);
   return true;
 }
 
-bool Filler::Pca(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
-                 std::string& note) const
+bool Filler::PcaPredictors(int j, long long s, long long e, const Hidden& h, PcaModel& model,
+                           std::string& note) const
 {
-  const long long s = first - 1, e = last + 1;
+  model.Predictors.clear();
   const std::vector<int> candidates = this->KnownThroughout(j, s, e);
   if (candidates.size() < 2)
   {
@@ -367,67 +433,101 @@ bool Filler::Pca(int j, long long first, long long last, const Hidden& h, Eigen:
     near.emplace_back(d / static_cast<double>(frames.size()), i);
   }
   std::sort(near.begin(), near.end());
-  std::vector<int> predictors;
   for (std::size_t i = 0; i < near.size() &&
-       predictors.size() < static_cast<std::size_t>(std::max(2, this->S.PcaNeighbours));
+       model.Predictors.size() < static_cast<std::size_t>(std::max(2, this->S.PcaNeighbours));
        ++i)
   {
-    predictors.push_back(near[i].second);
+    model.Predictors.push_back(near[i].second);
   }
-  std::vector<long long> train;
-  while (predictors.size() >= 2)
+  if (model.Predictors.size() < 2)
   {
-    train = TrainingFrames(*this, this->T.Frames, j, predictors, s, e, window, 800, h);
-    if (train.size() >= 3 * predictors.size() + 3 || train.size() >= 40)
+    note = "fewer than 2 other trajectories measured near the gap";
+    return false;
+  }
+  return true;
+}
+
+Eigen::RowVectorXd Filler::PcaRow(const PcaModel& m, int j, long long f, bool withTarget,
+                                  Vec3& centroid) const
+{
+  const auto np = static_cast<Eigen::Index>(m.Predictors.size());
+  Eigen::RowVectorXd r(3 * (np + 1));
+  centroid.setZero();
+  for (Eigen::Index i = 0; i < np; ++i)
+  {
+    centroid += this->P(f, m.Predictors[static_cast<std::size_t>(i)]);
+  }
+  centroid /= static_cast<double>(np);
+  for (Eigen::Index i = 0; i < np; ++i)
+  {
+    r.segment<3>(3 * i) =
+      (this->P(f, m.Predictors[static_cast<std::size_t>(i)]) - centroid).transpose();
+  }
+  if (withTarget)
+  {
+    r.tail<3>() = (this->P(f, j) - centroid).transpose();
+  }
+  else
+  {
+    r.tail<3>().setZero();
+  }
+  return r;
+}
+
+bool Filler::PcaTrain(int j, long long s, long long e, const Hidden& h,
+                      const std::vector<Hidden>& exclude, PcaModel& m, std::string& note) const
+{
+  const long long window = std::max<long long>(300, 6 * (e - s));
+  auto excluded = [&](long long f)
+  {
+    for (const auto& x : exclude)
+    {
+      if (f >= x.First && f <= x.Last)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  auto frames = [&](long long w)
+  {
+    std::vector<long long> t =
+      TrainingFrames(*this, this->T.Frames, j, m.Predictors, s, e, w, PcaTrainingCap, h);
+    if (!exclude.empty())
+    {
+      t.erase(std::remove_if(t.begin(), t.end(), excluded), t.end());
+    }
+    return t;
+  };
+  std::vector<long long> train;
+  while (m.Predictors.size() >= 2)
+  {
+    train = frames(window);
+    if (train.size() >= 3 * m.Predictors.size() + 3 || train.size() >= 40)
     {
       break;
     }
     // Widen to the whole take before dropping the farthest predictor.
-    train = TrainingFrames(*this, this->T.Frames, j, predictors, s, e, this->T.Frames, 800, h);
+    train = frames(this->T.Frames);
     if (train.size() >= 10)
     {
       break;
     }
-    predictors.pop_back();
+    m.Predictors.pop_back();
   }
-  if (predictors.size() < 2 || train.size() < 5)
+  if (m.Predictors.size() < 2 || train.size() < 5)
   {
     note = "too few frames where the target and its neighbours are all measured";
     return false;
   }
-  const auto np = static_cast<Eigen::Index>(predictors.size());
+  const auto np = static_cast<Eigen::Index>(m.Predictors.size());
   const Eigen::Index dims = 3 * (np + 1);
-  // One row per frame: the predictors then the target, relative to the predictors' centroid.
-  auto row = [&](long long f, bool withTarget, Vec3& centroid)
-  {
-    Eigen::RowVectorXd r(dims);
-    centroid.setZero();
-    for (Eigen::Index i = 0; i < np; ++i)
-    {
-      centroid += this->P(f, predictors[static_cast<std::size_t>(i)]);
-    }
-    centroid /= static_cast<double>(np);
-    for (Eigen::Index i = 0; i < np; ++i)
-    {
-      r.segment<3>(3 * i) =
-        (this->P(f, predictors[static_cast<std::size_t>(i)]) - centroid).transpose();
-    }
-    if (withTarget)
-    {
-      r.tail<3>() = (this->P(f, j) - centroid).transpose();
-    }
-    else
-    {
-      r.tail<3>().setZero();
-    }
-    return r;
-  };
   const auto n = static_cast<Eigen::Index>(train.size());
   Eigen::MatrixXd X(n, dims);
   Vec3 c;
   for (Eigen::Index r = 0; r < n; ++r)
   {
-    X.row(r) = row(train[static_cast<std::size_t>(r)], true, c);
+    X.row(r) = this->PcaRow(m, j, train[static_cast<std::size_t>(r)], true, c);
   }
   const Eigen::RowVectorXd mean = X.colwise().mean();
   X.rowwise() -= mean;
@@ -438,7 +538,9 @@ bool Filler::Pca(int j, long long first, long long last, const Hidden& h, Eigen:
     scale(i) = std::max(scale(i), floor);
   }
   X = X.array().rowwise() / scale.array();
-  const Eigen::MatrixXd cov = (X.transpose() * X) / static_cast<double>(n);
+  Eigen::MatrixXd cov(dims, dims);
+  cov.setZero();
+  cov.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose(), 1.0 / static_cast<double>(n));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
   if (eig.info() != Eigen::Success)
   {
@@ -461,32 +563,137 @@ bool Filler::Pca(int j, long long first, long long last, const Hidden& h, Eigen:
   const Eigen::MatrixXd V = eig.eigenvectors().rightCols(k);
   const Eigen::MatrixXd Vp = V.topRows(3 * np);
   const Eigen::MatrixXd Vt = V.bottomRows(3);
+  // The component weights from the (centred, scaled) predictors x: a = (Vp' Vp)^-1 Vp' x, and
+  // the target's (centred, scaled) coordinates Vt a: one 3 x 3np matrix W. Undoing the centring
+  // and scaling: target = mean_t + scale_t (W ((p - mean_p) / scale_p)) = Offset + Gain p.
   const Eigen::LDLT<Eigen::MatrixXd> normal(Vp.transpose() * Vp);
-  auto reconstruct = [&](long long f)
+  const Eigen::MatrixXd W = Vt * normal.solve(Vp.transpose());
+  m.Gain.resize(3, 3 * np);
+  for (Eigen::Index c = 0; c < 3 * np; ++c)
   {
-    Vec3 centroid;
-    Eigen::RowVectorXd r = row(f, false, centroid);
-    r = (r - mean).array() / scale.array();
-    const Eigen::VectorXd a = normal.solve(Vp.transpose() * r.head(3 * np).transpose());
-    const Vec3 z = Vt * a;
-    Vec3 p;
     for (int d = 0; d < 3; ++d)
     {
-      p(d) = z(d) * scale(3 * np + d) + mean(3 * np + d) + centroid(d);
+      m.Gain(d, c) = scale(3 * np + d) * W(d, c) / scale(c);
     }
-    return p;
-  };
-  // The residuals at the gap's bounds are blended out so that the fill meets the measured data.
-  const Vec3 rs = this->P(s, j) - reconstruct(s);
-  const Vec3 re = this->P(e, j) - reconstruct(e);
-  for (long long f = first; f <= last; ++f)
-  {
-    const double t = T01(f, s, e);
-    out.col(f - first) = reconstruct(f) + (1.0 - t) * rs + t * re;
   }
+  m.Offset = mean.tail<3>().transpose() - m.Gain * mean.head(3 * np).transpose();
   return true;
 }
 
+Vec3 Filler::PcaReconstruct(const PcaModel& m, int, long long f) const
+{
+  Vec3 centroid = Vec3::Zero();
+  for (int i : m.Predictors)
+  {
+    centroid += this->P(f, i);
+  }
+  centroid /= static_cast<double>(m.Predictors.size());
+  Vec3 p = centroid + m.Offset;
+  for (std::size_t i = 0; i < m.Predictors.size(); ++i)
+  {
+    p += m.Gain.middleCols<3>(3 * static_cast<Eigen::Index>(i)) *
+      (this->P(f, m.Predictors[i]) - centroid);
+  }
+  return p;
+}
+
+void Filler::PcaApply(const PcaModel& m, int j, long long first, long long last, const Hidden& h,
+                      bool residualSpline, Eigen::Matrix3Xd& out) const
+{
+  const long long s = first - 1, e = last + 1;
+  out.resize(3, last - first + 1);
+  if (residualSpline)
+  {
+    // The residuals of the reconstruction at measured frames around the gap (the target and
+    // every predictor measured), interpolated through the gap by the not-a-knot spline.
+    std::vector<long long> before, after;
+    auto usable = [&](long long f)
+    {
+      if (!this->Known(f, j, h))
+      {
+        return false;
+      }
+      for (int i : m.Predictors)
+      {
+        if (!this->Known(f, i, Hidden()))
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+    for (long long f = s; f >= 0 && f > s - 4 * PcaResidualKnots &&
+         static_cast<int>(before.size()) < PcaResidualKnots;
+         --f)
+    {
+      if (usable(f))
+      {
+        before.push_back(f);
+      }
+    }
+    for (long long f = e; f < this->T.Frames && f < e + 4 * PcaResidualKnots &&
+         static_cast<int>(after.size()) < PcaResidualKnots;
+         ++f)
+    {
+      if (usable(f))
+      {
+        after.push_back(f);
+      }
+    }
+    std::vector<double> x;
+    for (auto it = before.rbegin(); it != before.rend(); ++it)
+    {
+      x.push_back(static_cast<double>(*it));
+    }
+    for (long long f : after)
+    {
+      x.push_back(static_cast<double>(f));
+    }
+    Eigen::MatrixXd y(static_cast<Eigen::Index>(x.size()), 3);
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      const auto f = static_cast<long long>(x[i]);
+      y.row(static_cast<Eigen::Index>(i)) =
+        (this->P(f, j) - this->PcaReconstruct(m, j, f)).transpose();
+    }
+    std::vector<double> xs;
+    for (long long k = first; k <= last; ++k)
+    {
+      xs.push_back(static_cast<double>(k));
+    }
+    Eigen::MatrixXd r;
+    if (!before.empty() && !after.empty() && before.front() == s && after.front() == e &&
+        NotAKnotSpline(x, y, xs, r))
+    {
+      for (long long k = first; k <= last; ++k)
+      {
+        out.col(k - first) = this->PcaReconstruct(m, j, k) + r.row(k - first).transpose();
+      }
+      return;
+    }
+  }
+  // The residuals at the gap's bounds are blended out so that the fill meets the measured data.
+  const Vec3 rs = this->P(s, j) - this->PcaReconstruct(m, j, s);
+  const Vec3 re = this->P(e, j) - this->PcaReconstruct(m, j, e);
+  for (long long f = first; f <= last; ++f)
+  {
+    const double t = T01(f, s, e);
+    out.col(f - first) = this->PcaReconstruct(m, j, f) + (1.0 - t) * rs + t * re;
+  }
+}
+
+bool Filler::Pca(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
+                 std::string& note) const
+{
+  PcaModel m;
+  if (!this->PcaPredictors(j, first - 1, last + 1, h, m, note) ||
+      !this->PcaTrain(j, first - 1, last + 1, h, {}, m, note))
+  {
+    return false;
+  }
+  this->PcaApply(m, j, first, last, h, false, out);
+  return true;
+}
 double Filler::FitAlpha(long long length) const
 {
   // b(t) = base(t) + alpha g(t): the error is quadratic in alpha, so the least-squares alpha
@@ -540,40 +747,48 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
 {
   filled = false;
   const long long length = last - first + 1;
-  if (length <= AutoShortGap)
+  if (length <= AutoShortGap || !this->TwoFramesContext(j, first, last, Hidden()))
   {
     return Method::CubicSpline;
   }
-  const Method candidates[] = { Method::CubicSpline, Method::Pca, Method::Rigid };
-  bool usable[3] = { true, true, true };
-  Eigen::Matrix3Xd real[3];
+  const long long s = first - 1, e = last + 1;
+  const Hidden none;
+  // The models are made once per gap from the real gap's neighbours, and tried on stretches
+  // of the same joint hidden where those neighbours are measured too.
+  RigidModel rigid;
+  PcaModel pca;
+  std::string why;
+  bool usable[AutoCandidates] = { true, this->PcaPredictors(j, s, e, none, pca, why),
+                                  this->RigidNeighbours(j, s, e, none, rigid, why), false };
+  auto knownOver = [&](const std::vector<int>& joints, long long a, long long b)
   {
-    // A method that cannot fill the real gap is no candidate; the fills are kept.
-    Method used;
-    std::string why;
-    const Hidden none;
-    for (int c = 1; c < 3; ++c)
+    for (int i : joints)
     {
-      this->Fill(candidates[c], j, first, last, none, real[c], used, why);
-      usable[c] = used == candidates[c];
+      for (long long f = a; f <= b; ++f)
+      {
+        if (!this->Known(f, i, none))
+        {
+          return false;
+        }
+      }
     }
-  }
+    return true;
+  };
   std::mt19937_64 rng((this->S.Seed * 1000003ULL) ^ (static_cast<unsigned long long>(j) << 40) ^
                       static_cast<unsigned long long>(first));
   const long long F = this->T.Frames;
-  double sse[3] = { 0.0, 0.0, 0.0 };
-  int trials = 0;
+  std::vector<Hidden> trials;
   if (F >= length + 6)
   {
-    // Half the trials near the gap (the motion there is most like the gap's), half anywhere.
+    // Most trials near the gap (the motion there is most like the gap's), some anywhere.
     std::uniform_int_distribution<long long> pick(2, F - length - 3);
     const long long window = std::max<long long>(250, 10 * length);
-    std::uniform_int_distribution<long long> near(
+    std::uniform_int_distribution<long long> nearby(
       std::max<long long>(2, first - window), std::min<long long>(F - length - 3, last + window));
-    const Hidden none;
-    for (int attempt = 0; attempt < 120 && trials < AutoTrials; ++attempt)
+    for (int attempt = 0; attempt < 20 * AutoTrials && static_cast<int>(trials.size()) < AutoTrials;
+         ++attempt)
     {
-      const long long a = attempt % 2 == 0 ? near(rng) : pick(rng), b = a + length - 1;
+      const long long a = attempt % 3 != 2 ? nearby(rng) : pick(rng), b = a + length - 1;
       if (b >= first - 2 && a <= last + 2)
       {
         continue; // must not overlap the gap or its context
@@ -583,30 +798,34 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
       {
         ok = this->Known(f, j, none);
       }
-      if (!ok)
+      for (const auto& t : trials)
       {
-        continue;
+        ok = ok && (b + 2 < t.First - 2 || a - 2 > t.Last + 2);
       }
-      const Hidden hide{ j, a, b };
-      Eigen::Matrix3Xd est(3, length);
-      for (int c = 0; c < 3; ++c)
+      ok = ok && (!usable[1] || knownOver(pca.Predictors, a - 1, b + 1));
+      ok = ok && (!usable[2] || knownOver(rigid.Neighbours, a - 1, b + 1));
+      if (ok)
       {
-        if (!usable[c])
-        {
-          continue;
-        }
-        Method used;
-        std::string why;
-        this->Fill(candidates[c], j, a, b, hide, est, used, why);
-        for (long long k = a; k <= b; ++k)
-        {
-          sse[c] += (est.col(k - a) - this->P(k, j)).squaredNorm();
-        }
+        trials.push_back({ j, a, b });
       }
-      ++trials;
     }
   }
-  if (trials == 0)
+  if (usable[1])
+  {
+    usable[1] = this->PcaTrain(j, s, e, none, trials, pca, why);
+    usable[3] = usable[1] && length <= PcaResidualSplineGap;
+  }
+  Eigen::Matrix3Xd real[AutoCandidates];
+  if (usable[1])
+  {
+    this->PcaApply(pca, j, first, last, none, false, real[1]);
+    this->PcaApply(pca, j, first, last, none, true, real[3]);
+  }
+  if (usable[2])
+  {
+    this->RigidApply(rigid, j, first, last, real[2]);
+  }
+  if (trials.empty())
   {
     note = "no stretch of this joint to try methods on; chosen by gap length";
     if (length > 10 && usable[1])
@@ -617,29 +836,146 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
     }
     return Method::CubicSpline;
   }
-  if (length > 10)
+  // G(c, d): the sum over the trials of the products of candidate c's and d's errors. A blend
+  // with weights w (summing to 1) has the squared error w' G w on the trials.
+  Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
+  Eigen::Matrix3Xd est[AutoCandidates];
+  for (const auto& t : trials)
   {
-    sse[0] *= AutoSplineHandicap;
-  }
-  else
-  {
-    sse[1] *= AutoShortHandicap;
-    sse[2] *= AutoShortHandicap;
-  }
-  int best = 0;
-  for (int c = 1; c < 3; ++c)
-  {
-    if (usable[c] && sse[c] < sse[best])
+    Eigen::Matrix3Xd truth(3, length);
+    for (long long k = t.First; k <= t.Last; ++k)
     {
-      best = c;
+      truth.col(k - t.First) = this->P(k, j);
+    }
+    this->Spline(j, t.First, t.Last, t, false, est[0]);
+    if (usable[1])
+    {
+      this->PcaApply(pca, j, t.First, t.Last, t, false, est[1]);
+      this->PcaApply(pca, j, t.First, t.Last, t, true, est[3]);
+    }
+    if (usable[2])
+    {
+      this->RigidApply(rigid, j, t.First, t.Last, est[2]);
+    }
+    for (int c = 0; c < AutoCandidates; ++c)
+    {
+      if (!usable[c])
+      {
+        continue;
+      }
+      est[c] -= truth;
+    }
+    for (int c = 0; c < AutoCandidates; ++c)
+    {
+      for (int d = 0; d <= c && usable[c]; ++d)
+      {
+        if (usable[d])
+        {
+          G(c, d) += (est[c].array() * est[d].array()).sum();
+          G(d, c) = G(c, d);
+        }
+      }
     }
   }
-  if (best > 0)
+  // The best blend over every subset of the usable candidates (weights >= 0, summing to 1),
+  // the diagonal inflated a little so that a handful of trials does not over-fit the weights.
+  Eigen::Matrix4d Gr = G;
+  Gr.diagonal() *= 1.0 + AutoBlendRidge;
+  Eigen::Vector4d best = Eigen::Vector4d::Zero();
+  double bestError = std::numeric_limits<double>::infinity();
+  for (int subset = 1; subset < (1 << AutoCandidates); ++subset)
   {
-    out = real[best];
-    filled = true;
+    std::vector<int> members;
+    for (int c = 0; c < AutoCandidates; ++c)
+    {
+      if (subset & (1 << c))
+      {
+        members.push_back(c);
+      }
+    }
+    bool ok = true;
+    for (int c : members)
+    {
+      ok = ok && usable[c];
+    }
+    if (!ok)
+    {
+      continue;
+    }
+    const auto m = static_cast<Eigen::Index>(members.size());
+    Eigen::MatrixXd g(m, m);
+    for (Eigen::Index a = 0; a < m; ++a)
+    {
+      for (Eigen::Index b = 0; b < m; ++b)
+      {
+        g(a, b) = Gr(members[a], members[b]);
+      }
+    }
+    Eigen::VectorXd w = g.ldlt().solve(Eigen::VectorXd::Ones(m));
+    const double sum = w.sum();
+    if (!(sum > 0.0) || !w.allFinite())
+    {
+      continue;
+    }
+    w /= sum;
+    if (w.minCoeff() < 0.0)
+    {
+      continue;
+    }
+    Eigen::Vector4d full = Eigen::Vector4d::Zero();
+    for (Eigen::Index a = 0; a < m; ++a)
+    {
+      full(members[a]) = w(a);
+    }
+    const double error = full.dot(Gr * full);
+    if (error < bestError)
+    {
+      bestError = error;
+      best = full;
+    }
   }
-  return candidates[best];
+  if (!std::isfinite(bestError))
+  {
+    return Method::CubicSpline;
+  }
+  int major = 0;
+  for (int c = 1; c < AutoCandidates; ++c)
+  {
+    major = best(c) > best(major) ? c : major;
+  }
+  if (best(major) > 1.0 - 1e-12)
+  {
+    if (major == 0)
+    {
+      return Method::CubicSpline;
+    }
+    out = real[major];
+    filled = true;
+    if (major == 3)
+    {
+      note = "residuals by spline";
+    }
+    return AutoMethods[major];
+  }
+  if (best(0) > 0.0)
+  {
+    this->Spline(j, first, last, none, false, real[0]);
+  }
+  out = Eigen::Matrix3Xd::Zero(3, length);
+  std::string blend = "blend";
+  for (int c = 0; c < AutoCandidates; ++c)
+  {
+    if (best(c) > 0.0)
+    {
+      out += best(c) * real[c];
+      char buffer[48];
+      std::snprintf(buffer, sizeof buffer, " %s %.2f", AutoNames[c], best(c));
+      blend += buffer;
+    }
+  }
+  note = blend;
+  filled = true;
+  return AutoMethods[major];
 }
 
 void Filler::Fill(Method method, int j, long long first, long long last, const Hidden& h,
@@ -811,49 +1147,58 @@ bool NotAKnotSpline(const std::vector<double>& x, const Eigen::MatrixXd& y,
   {
     return false;
   }
-  // Second derivatives M at the knots.
+  // Second derivatives M at the knots: M_0 = M_{n-1} = 0 for two knots (a line).
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, y.cols());
-  if (n >= 3)
+  auto slopeChange = [&](Eigen::Index i)
   {
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, y.cols());
+    const double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+    return Eigen::RowVectorXd(6.0 *
+                              ((y.row(i + 1) - y.row(i)) / h1 - (y.row(i) - y.row(i - 1)) / h0));
+  };
+  if (n == 3)
+  {
+    // Three knots: not-a-knot is the parabola through them (M constant).
+    const double h0 = x[1] - x[0], h1 = x[2] - x[1];
+    const Eigen::RowVectorXd m = slopeChange(1) / (3.0 * (h0 + h1));
+    M.row(0) = M.row(1) = M.row(2) = m;
+  }
+  else if (n >= 4)
+  {
+    // Rows 1..n-2: h0 M_{i-1} + 2 (h0 + h1) M_i + h1 M_{i+1} = 6 (slope change). Not-a-knot (the
+    // third derivative continuous at the second and the last-but-one knots) gives M_0 from M_1,
+    // M_2 and M_{n-1} from M_{n-2}, M_{n-3}; put into rows 1 and n-2, the system for M_1..M_{n-2}
+    // is tridiagonal and diagonally dominant: the Thomas algorithm solves it in O(n).
+    const Eigen::Index m = n - 2;
+    std::vector<double> lo(m), di(m), up(m);
+    Eigen::MatrixXd r(m, y.cols());
     for (Eigen::Index i = 1; i + 1 < n; ++i)
     {
       const double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
-      entries.emplace_back(i, i - 1, h0);
-      entries.emplace_back(i, i, 2.0 * (h0 + h1));
-      entries.emplace_back(i, i + 1, h1);
-      rhs.row(i) = 6.0 * ((y.row(i + 1) - y.row(i)) / h1 - (y.row(i) - y.row(i - 1)) / h0);
+      lo[i - 1] = h0;
+      di[i - 1] = 2.0 * (h0 + h1);
+      up[i - 1] = h1;
+      r.row(i - 1) = slopeChange(i);
     }
-    if (n == 3)
+    const double h0 = x[1] - x[0], h1 = x[2] - x[1];
+    const double g0 = x[n - 2] - x[n - 3], g1 = x[n - 1] - x[n - 2];
+    // M_0 = ((h0 + h1) M_1 - h0 M_2) / h1; M_{n-1} = ((g0 + g1) M_{n-2} - g1 M_{n-3}) / g0.
+    di[0] += lo[0] * (h0 + h1) / h1;
+    up[0] -= lo[0] * h0 / h1;
+    di[m - 1] += up[m - 1] * (g0 + g1) / g0;
+    lo[m - 1] -= up[m - 1] * g1 / g0;
+    for (Eigen::Index k = 1; k < m; ++k)
     {
-      // Three knots: not-a-knot is the parabola through them (M constant).
-      entries.emplace_back(0, 0, 1.0);
-      entries.emplace_back(0, 1, -1.0);
-      entries.emplace_back(2, 2, 1.0);
-      entries.emplace_back(2, 1, -1.0);
+      const double w = lo[k] / di[k - 1];
+      di[k] -= w * up[k - 1];
+      r.row(k) -= w * r.row(k - 1);
     }
-    else
+    M.row(m) = r.row(m - 1) / di[m - 1];
+    for (Eigen::Index k = m - 2; k >= 0; --k)
     {
-      // The third derivative is continuous at the second and the last-but-one knots.
-      const double h0 = x[1] - x[0], h1 = x[2] - x[1];
-      entries.emplace_back(0, 0, h1);
-      entries.emplace_back(0, 1, -(h0 + h1));
-      entries.emplace_back(0, 2, h0);
-      const double g0 = x[n - 2] - x[n - 3], g1 = x[n - 1] - x[n - 2];
-      entries.emplace_back(n - 1, n - 3, g1);
-      entries.emplace_back(n - 1, n - 2, -(g0 + g1));
-      entries.emplace_back(n - 1, n - 1, g0);
+      M.row(k + 1) = (r.row(k) - up[k] * M.row(k + 2)) / di[k];
     }
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.compute(A);
-    if (lu.info() != Eigen::Success)
-    {
-      return false;
-    }
-    M = lu.solve(rhs);
+    M.row(0) = ((h0 + h1) * M.row(1) - h0 * M.row(2)) / h1;
+    M.row(n - 1) = ((g0 + g1) * M.row(n - 2) - g1 * M.row(n - 3)) / g0;
   }
   for (std::size_t q = 0; q < xs.size(); ++q)
   {
@@ -956,6 +1301,24 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
     error = "the take has " + std::to_string(take.Parents.size()) + " parents for " +
       std::to_string(J) + " joints";
     return false;
+  }
+  for (const auto& segment : take.Segments)
+  {
+    if (segment.first < 0 || segment.first >= J || segment.second < 0 || segment.second >= J ||
+        segment.first == segment.second)
+    {
+      error = "a segment names a joint the take does not have";
+      return false;
+    }
+  }
+  for (const auto& b : take.Bones)
+  {
+    if (b.Joint < 0 || b.Joint >= J || b.From < 0 || b.From >= J || b.To < 0 || b.To >= J ||
+        b.From == b.To || !(b.Axis.norm() > 0.0))
+    {
+      error = "a bone axis names a joint the take does not have, or has a zero axis";
+      return false;
+    }
   }
   const bool range = settings.RangeFirst >= 0;
   if (range && (settings.RangeLast < settings.RangeFirst || settings.RangeLast >= F))
@@ -1088,13 +1451,25 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
   {
     (g.Filled ? result.FilledSamples : result.SkippedSamples) += g.Last - g.First + 1;
   }
-  if (take.Parents.empty() || result.FilledSamples == 0)
+  // The hierarchy: the take's parents, else the segments the caller names (a body map's).
+  std::vector<int> parents = take.Parents;
+  bool hierarchy = std::any_of(parents.begin(), parents.end(), [](int p) { return p >= 0; });
+  if (!hierarchy)
+  {
+    parents.assign(J, -1);
+    for (const auto& segment : take.Segments)
+    {
+      parents[segment.second] = segment.first;
+      hierarchy = true;
+    }
+  }
+  if ((!hierarchy && take.Bones.empty()) || result.FilledSamples == 0)
   {
     return true;
   }
   // Segment lengths: the median over frames where both ends are measured, restored from the
   // roots outwards by moving each filled child along its parent->child direction.
-  const std::vector<int> order = RootFirstOrder(take.Parents);
+  const std::vector<int> order = RootFirstOrder(parents);
   auto position = [&](long long f, int j)
   {
     return Eigen::Map<Vec3>(take.Positions + 3 * (f * J + j));
@@ -1110,7 +1485,7 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
   }
   for (int c = 0; c < J; ++c)
   {
-    const int p = take.Parents[c];
+    const int p = parents[c];
     if (p < 0 || p >= J || !(childFilled[c] || childFilled[p]))
     {
       continue;
@@ -1134,7 +1509,7 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
   {
     for (int c : order)
     {
-      const int p = take.Parents[c];
+      const int p = parents[c];
       if (p < 0 || p >= J || lengths[c] < 0.0 || !childFilled[c])
       {
         continue;
@@ -1170,7 +1545,35 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
   {
     return QuaternionFromWXYZ(take.Orientations + 4 * (f * J + j));
   };
-  for (int p = 0; p < J; ++p)
+  auto turnOnto = [&](long long f, int j, const Vec3& axis, const Vec3& bone)
+  {
+    const Eigen::Quaterniond q = orientation(f, j);
+    Eigen::Quaterniond turned = MinimalRotation(q * axis, bone.normalized()) * q;
+    turned.normalize();
+    if (turned.w() < 0.0)
+    {
+      turned.coeffs() = -turned.coeffs();
+    }
+    QuaternionToWXYZ(turned, take.Orientations + 4 * (f * J + j));
+  };
+  // Bones the caller knows (the body map's BoneAxis): no axis is learned.
+  for (const auto& b : take.Bones)
+  {
+    for (long long f = 0; f < F; ++f)
+    {
+      if (!filled[f * J + b.Joint] || take.Valid[f * J + b.From] == Missing ||
+          take.Valid[f * J + b.To] == Missing)
+      {
+        continue;
+      }
+      const Vec3 d = position(f, b.To) - position(f, b.From);
+      if (d.norm() > 0.0)
+      {
+        turnOnto(f, b.Joint, b.Axis.normalized(), d);
+      }
+    }
+  }
+  for (int p = 0; p < J && take.Bones.empty(); ++p)
   {
     if (!childFilled[p])
     {
@@ -1179,7 +1582,7 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
     int bone = -1;
     for (int c = 0; c < J; ++c)
     {
-      if (take.Parents[c] == p && lengths[c] > 0.0 && (bone < 0 || lengths[c] > lengths[bone]))
+      if (parents[c] == p && lengths[c] > 0.0 && (bone < 0 || lengths[c] > lengths[bone]))
       {
         bone = c;
       }
@@ -1216,18 +1619,10 @@ bool FillGaps(TakeArrays& take, const Settings& settings, Result& result, std::s
         continue;
       }
       const Vec3 d = position(f, bone) - position(f, p);
-      if (!(d.norm() > 0.0))
+      if (d.norm() > 0.0)
       {
-        continue;
+        turnOnto(f, p, axis, d);
       }
-      const Eigen::Quaterniond q = orientation(f, p);
-      Eigen::Quaterniond turned = MinimalRotation(q * axis, d.normalized()) * q;
-      turned.normalize();
-      if (turned.w() < 0.0)
-      {
-        turned.coeffs() = -turned.coeffs();
-      }
-      QuaternionToWXYZ(turned, take.Orientations + 4 * (f * J + p));
     }
   }
   return true;

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mocap
@@ -67,7 +68,7 @@ struct Settings
   /// PCA: the number of nearest measured neighbours used as predictors.
   int PcaNeighbours = 16;
   /// PCA: the fraction of variance the retained components explain.
-  double PcaVariance = 0.995;
+  double PcaVariance = 0.999;
   /// Seed of the hidden-stretch trials (Auto, alpha = fit).
   unsigned Seed = 1;
   /// Threads (<= 0: all cores).
@@ -95,6 +96,17 @@ struct Result
   double FittedAlphaPerFrame = 0.0;
 };
 
+/// A bone that a joint's orientation knows: the joint's local axis `Axis` (a unit vector in
+/// the joint's frame) lies along the bone From -> To (joint indices). A sensor rig's body map
+/// gives them (mocap::body::BoneAxis: e.g. the left hand sensor's +x along elbow -> hand).
+struct BoneAxisSpec
+{
+  int Joint = -1;
+  int From = -1;
+  int To = -1;
+  Eigen::Vector3d Axis = Eigen::Vector3d::UnitX();
+};
+
 /// The arrays of a take, as the kernel sees them.
 struct TakeArrays
 {
@@ -104,6 +116,12 @@ struct TakeArrays
   double* Orientations = nullptr; ///< 4 (w, x, y, z) per sample, or nullptr
   std::uint8_t* Valid = nullptr;  ///< 0 missing, 1 measured, 2 filled
   std::vector<int> Parents;       ///< J entries, -1 for roots (may be empty: no hierarchy)
+  /// Segments (parent, child) whose lengths are restored when `Parents` has none (a sensor rig
+  /// or a marker take: the body map's segments between roles that are one joint each).
+  std::vector<std::pair<int, int>> Segments;
+  /// When not empty, the orientation correction turns these joints' filled orientations so
+  /// that their `Axis` lies along the filled bone, and no bone axis is learned from the take.
+  std::vector<BoneAxisSpec> Bones;
 };
 
 /**

@@ -2,7 +2,9 @@
 
 #include "MocapGapFill.h"
 #include "MocapTakeArrays.h"
+#include "MocapBody.h"
 #include "MocapTakeView.h"
+#include "vtkMocapBodyMap.h"
 #include "vtkMocapTake.h"
 
 #include "vtkDataArray.h"
@@ -20,7 +22,69 @@
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <array>
+
 vtkStandardNewMacro(vtkMocapGapFill);
+
+namespace
+{
+// Segments and bone axes of a take without JointParents, from its body map: the roles that are
+// one joint of the take (a sensor, a marker) with a parent role that is one joint too.
+void BodyMapSegments(const mocap::TakeView& view, mocap::interp::TakeArrays& take)
+{
+  using namespace mocap::body;
+  std::vector<Role> all;
+  for (int r = 0; r < RoleCount; ++r)
+  {
+    all.push_back(static_cast<Role>(r));
+  }
+  vtkNew<vtkMocapBodyMap> resolver;
+  BodyMap map;
+  std::string error;
+  if (!resolver->Resolve(view, all, map, error))
+  {
+    return; // no body: nothing to restore
+  }
+  const auto& names = view.JointNames();
+  std::array<int, RoleCount> joint;
+  joint.fill(-1);
+  for (int r = 0; r < RoleCount; ++r)
+  {
+    const PositionSource& source = map.Positions[r];
+    if (source.Type != PositionSource::Points || source.Names.size() != 1 ||
+        !source.Offset.isZero())
+    {
+      continue;
+    }
+    const auto it = std::find(names.begin(), names.end(), source.Names[0]);
+    if (it != names.end())
+    {
+      joint[r] = static_cast<int>(it - names.begin());
+    }
+  }
+  const bool rig = map.Name == "sensor-rig" && take.Orientations;
+  for (int r = 0; r < RoleCount; ++r)
+  {
+    const int parent = RoleParent(static_cast<Role>(r));
+    if (joint[r] < 0 || parent < 0 || joint[parent] < 0 || joint[parent] == joint[r])
+    {
+      continue;
+    }
+    take.Segments.emplace_back(joint[parent], joint[r]);
+    int axis = 0, sign = 1;
+    if (rig && BoneAxis(static_cast<Role>(r), axis, sign))
+    {
+      mocap::interp::BoneAxisSpec bone;
+      bone.Joint = joint[r];
+      bone.From = joint[parent];
+      bone.To = joint[r];
+      bone.Axis = Eigen::Vector3d::Unit(axis) * static_cast<double>(sign);
+      take.Bones.push_back(bone);
+    }
+  }
+}
+} // namespace
 
 vtkMocapGapFill::vtkMocapGapFill()
 {
@@ -77,6 +141,11 @@ int vtkMocapGapFill::RequestTake(vtkPolyData* input, const mocap::TakeView&, vtk
   take.Orientations = view.OrientationWXYZ();
   take.Valid = view.Valid();
   take.Parents = view.Parents();
+  if (this->UseBodyMap &&
+      std::none_of(take.Parents.begin(), take.Parents.end(), [](int p) { return p >= 0; }))
+  {
+    BodyMapSegments(view, take);
+  }
 
   mocap::interp::Settings settings;
   settings.FillMethod = static_cast<mocap::interp::Method>(this->Method);
@@ -149,6 +218,7 @@ void vtkMocapGapFill::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxGap: " << this->MaxGap << "\n";
   os << indent << "RestoreSegmentLengths: " << this->RestoreSegmentLengths << "\n";
   os << indent << "CorrectOrientations: " << this->CorrectOrientations << "\n";
+  os << indent << "UseBodyMap: " << this->UseBodyMap << "\n";
   os << indent << "FrameRange: " << this->FrameRange[0] << " " << this->FrameRange[1] << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
 }

@@ -19,6 +19,12 @@
  *   Fit (2); Alpha 5 (used when AlphaMode is Given).
  * - MaxGap: 0 frames (no limit).
  * - RestoreSegmentLengths: on. CorrectOrientations: on.
+ * - UseBodyMap: on. A take without `JointParents` (a sensor rig, a marker take) gets its
+ *   segments from the body map (vtkMocapBodyMap "auto", Filters/Body): each role that is one
+ *   joint of the take, with a parent role (mocap::body::RoleParent) that is one joint too, is a
+ *   segment whose length is restored. On a sensor rig the orientation correction uses
+ *   mocap::body::BoneAxis (e.g. the left hand sensor's +x lies along elbow -> hand) instead of
+ *   bone axes learned from the take.
  * - Frame-range mode (for editing seams): SetFrameRange(first, last) fills frames first..last
  *   of every joint from the frames around them, whatever their Valid, and touches no other
  *   gap; ClearFrameRange() (the default) fills the take's own gaps.
@@ -71,6 +77,9 @@ public:
   vtkSetMacro(CorrectOrientations, bool);
   vtkGetMacro(CorrectOrientations, bool);
   vtkBooleanMacro(CorrectOrientations, bool);
+  vtkSetMacro(UseBodyMap, bool);
+  vtkGetMacro(UseBodyMap, bool);
+  vtkBooleanMacro(UseBodyMap, bool);
   vtkSetMacro(Seed, unsigned int);
   vtkGetMacro(Seed, unsigned int);
   ///@}
@@ -101,6 +110,7 @@ protected:
   vtkIdType MaxGap = 0;
   bool RestoreSegmentLengths = true;
   bool CorrectOrientations = true;
+  bool UseBodyMap = true;
   unsigned int Seed = 1;
   vtkIdType FrameRange[2] = { -1, -1 };
 

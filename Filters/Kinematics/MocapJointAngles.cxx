@@ -271,6 +271,81 @@ bool SkeletonFrames(const TakeView& take, const std::array<int, RoleOrderCount>&
   return true;
 }
 
+bool SensorFrames(const TakeView& take, const std::array<int, RoleOrderCount>& roles,
+                  SegmentFrames& frames, std::string& error)
+{
+  if (!take.HasOrientation())
+  {
+    error = "the take has no orientations";
+    return false;
+  }
+  const int waist = Role(roles, "Waist"), back = Role(roles, "Back");
+  if (waist < 0 && back < 0)
+  {
+    error = "the sensor rig needs a waist or a back sensor";
+    return false;
+  }
+  // Sensor axes: x to the subject's left, y up, z forward in the reference pose. The body's ISB
+  // frame in sensor coordinates: X anterior = z, Y superior = y, Z right = -x.
+  Mat3 body;
+  body.col(0) = Vec3::UnitZ();
+  body.col(1) = Vec3::UnitY();
+  body.col(2) = -Vec3::UnitX();
+  struct Limb
+  {
+    Segment Part;
+    const char* Sensor;
+    Vec3 Proximal; ///< distal -> proximal along the bone, in sensor axes, in the reference pose
+  };
+  // Each sensor lies on the bone from its parent joint to its own (mocap::body::BoneAxis): the
+  // knee sensor on the thigh, the foot sensor on the shank, the elbow sensor on the upper arm,
+  // the hand sensor on the forearm. No sensor turns with the foot: no foot frame, no ankle.
+  const Limb limbs[] = {
+    { Segment::Pelvis, "Waist", Vec3::UnitY() },
+    { Segment::Thorax, "Back", Vec3::UnitY() },
+    { Segment::LeftThigh, "LeftKnee", Vec3::UnitY() },
+    { Segment::RightThigh, "RightKnee", Vec3::UnitY() },
+    { Segment::LeftShank, "LeftFoot", Vec3::UnitY() },
+    { Segment::RightShank, "RightFoot", Vec3::UnitY() },
+    { Segment::LeftUpperArm, "LeftElbow", -Vec3::UnitX() },
+    { Segment::RightUpperArm, "RightElbow", Vec3::UnitX() },
+    { Segment::LeftForearm, "LeftHand", -Vec3::UnitX() },
+    { Segment::RightForearm, "RightHand", Vec3::UnitX() },
+  };
+  std::array<int, SegmentCount> sensor;
+  sensor.fill(-1);
+  std::array<Mat3, SegmentCount> rest;
+  rest.fill(body);
+  for (const auto& limb : limbs)
+  {
+    const int s = static_cast<int>(limb.Part);
+    sensor[s] = Role(roles, limb.Sensor);
+    // Y turned onto the bone by the smallest rotation: the T-pose's arms are at 90 degrees of
+    // abduction, as a skeleton's T-pose rest pose is (SkeletonFrames).
+    rest[s] = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), limb.Proximal).toRotationMatrix() *
+      body;
+    frames.Source[s] = sensor[s] >= 0 ? take.JointNames()[sensor[s]] : "";
+  }
+  const long long F = take.Frames();
+  frames.Frames = F;
+  frames.R.assign(static_cast<std::size_t>(F * SegmentCount), Mat3::Identity());
+  frames.Has.assign(static_cast<std::size_t>(F * SegmentCount), 0);
+  for (long long f = 0; f < F; ++f)
+  {
+    for (int s = 0; s < SegmentCount; ++s)
+    {
+      const int j = sensor[s];
+      if (j >= 0 && take.Valid(f, j))
+      {
+        frames.R[f * SegmentCount + s] =
+          take.Orientation(f, j).normalized().toRotationMatrix() * rest[s];
+        frames.Has[f * SegmentCount + s] = 1;
+      }
+    }
+  }
+  return true;
+}
+
 bool FindLowerBodyMarkers(const std::vector<std::string>& names, LowerBodyMarkers& m,
                           std::string& missing)
 {

@@ -126,6 +126,20 @@ MOCAPVTKFILTERSKINEMATICS_EXPORT bool SkeletonFrames(
   const TakeView& take, const std::array<int, RoleOrderCount>& roleJoints, SegmentFrames& frames,
   std::string& error, SkeletonSegments* segments = nullptr);
 
+/**
+ * Segment frames of a sensor rig (Documentation/SensorTable.md: each sensor's x to the
+ * subject's left, y up, z forward in the reference pose, standing with the arms out in a
+ * T-pose). Each sensor lies on the bone from its parent joint to its own
+ * (mocap::body::BoneAxis): pelvis = waist sensor, thorax = back sensor, thigh = knee sensor,
+ * shank = foot sensor, upper arm = elbow sensor, forearm = hand sensor; no sensor turns with the
+ * foot, so there is no foot frame and no ankle angle. A segment's ISB frame is its sensor's
+ * orientation times a fixed rest frame: X = z, Y = y, Z = -x, with the arms' Y turned onto the
+ * bone by the smallest rotation (the T-pose is 90 degrees of abduction). `roles` as for
+ * SkeletonFrames (the sensors of the roles Waist, Back, Elbow, Hand, Knee, Foot).
+ */
+MOCAPVTKFILTERSKINEMATICS_EXPORT bool SensorFrames(const TakeView& take,
+                                                   const std::array<int, RoleOrderCount>& roles,
+                                                   SegmentFrames& frames, std::string& error);
 /// Plug-in-Gait marker names for the lower body (one side's names, L prefix; R mirrored).
 struct LowerBodyMarkers
 {

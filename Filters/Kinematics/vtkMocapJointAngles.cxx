@@ -26,7 +26,8 @@ namespace
 {
 // The joints of a skeleton take that play the body model's roles (-1 where none).
 bool SkeletonRoles(const mocap::TakeView& view,
-                   std::array<int, mocap::kinematics::RoleOrderCount>& roles, std::string& error)
+                   std::array<int, mocap::kinematics::RoleOrderCount>& roles, std::string& error,
+                   std::string& mapName)
 {
   using mocap::body::Role;
   mocap::body::BodyMap map;
@@ -36,6 +37,7 @@ bool SkeletonRoles(const mocap::TakeView& view,
   {
     return false;
   }
+  mapName = map.Name;
   for (int i = 0; i < mocap::kinematics::RoleOrderCount; ++i)
   {
     Role role;
@@ -118,8 +120,10 @@ int vtkMocapJointAngles::RequestData(vtkInformation*, vtkInformationVector** inp
   if (this->Source != Markers && view.HasOrientation())
   {
     std::array<int, k::RoleOrderCount> roles;
-    done = SkeletonRoles(view, roles, skeletonError) &&
-      k::SkeletonFrames(view, roles, frames, skeletonError);
+    std::string mapName;
+    done = SkeletonRoles(view, roles, skeletonError, mapName) &&
+      (mapName == "sensor-rig" ? k::SensorFrames(view, roles, frames, skeletonError)
+                               : k::SkeletonFrames(view, roles, frames, skeletonError));
   }
   else if (this->Source == Skeleton)
   {

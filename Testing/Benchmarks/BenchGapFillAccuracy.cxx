@@ -5,7 +5,10 @@
 // restoration (relative, for takes with a hierarchy) and the orientation error of the filled
 // joints (degrees, for takes with orientations).
 //
-//   BenchGapFillAccuracy [--gaps N] [--seed S] FILE[:MM_PER_UNIT] ...
+//   BenchGapFillAccuracy [--gaps N] [--seed S] [--methods a,b,...] FILE[:MM_PER_UNIT] ...
+//
+// --methods keeps only the variants named (their names as in the table, e.g. "spline,pca,auto";
+// the spline, the reference of the ratios, is always run).
 //
 // Gaps are hidden in batches that share no frame, so each gap's neighbours are measured, and
 // each gap has two measured frames of context on both sides (the paper's Bezier needs them).
@@ -74,12 +77,18 @@ int main(int argc, char** argv)
   int gapsPerLength = 60;
   unsigned seed = 2026;
   std::vector<std::pair<std::string, double>> files;
+  std::string only;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if (a == "--gaps" && i + 1 < argc)
     {
       gapsPerLength = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (a == "--methods" && i + 1 < argc)
+    {
+      only = argv[++i];
+      only = only.empty() ? only : "," + only + ",";
     }
     else if (a == "--seed" && i + 1 < argc)
     {
@@ -102,12 +111,14 @@ int main(int argc, char** argv)
   }
   if (files.empty())
   {
-    std::cerr << "usage: BenchGapFillAccuracy [--gaps N] [--seed S] FILE[:MM_PER_UNIT]...\n";
+    std::cerr << "usage: BenchGapFillAccuracy [--gaps N] [--seed S] [--methods a,b] "
+                 "FILE[:MM_PER_UNIT]...\n";
     return 2;
   }
   std::printf("| take | gap | method | RMSE mm | / spline | worst length error | "
               "orientation error deg |\n|---|---|---|---|---|---|---|\n");
   int failures = 0;
+  std::string summary; // the targets' table, printed at the end
   for (const auto& file : files)
   {
     mocap::app::LoadedTake loaded;
@@ -223,8 +234,17 @@ int main(int argc, char** argv)
         continue;
       }
       Score scores[VariantCount];
+      auto wanted = [&](int v)
+      {
+        return only.empty() || v == 5 ||
+          only.find("," + std::string(Variants[v].Name) + ",") != std::string::npos;
+      };
       for (int v = 0; v < VariantCount; ++v)
       {
+        if (!wanted(v))
+        {
+          continue;
+        }
         for (const auto& gaps : batches)
         {
           std::vector<double> p = positions;
@@ -291,6 +311,7 @@ int main(int argc, char** argv)
                 ++sc.Angles;
               }
             }
+
           }
         }
       }
@@ -298,6 +319,10 @@ int main(int argc, char** argv)
         std::sqrt(scores[5].SquaredError / std::max<long long>(1, scores[5].Samples));
       for (int v = 0; v < VariantCount; ++v)
       {
+        if (!wanted(v))
+        {
+          continue;
+        }
         const Score& sc = scores[v];
         const double rmse = std::sqrt(sc.SquaredError / std::max<long long>(1, sc.Samples));
         char length[32] = "-", angle[32] = "-";
@@ -312,8 +337,44 @@ int main(int argc, char** argv)
         std::printf("| %s | %d (%d gaps) | %s | %.3f | %.3f | %s | %s |\n", name.c_str(), L, total,
                     Variants[v].Name, rmse, rmse / splineRmse, length, angle);
       }
+      // The targets: Bezier alpha = auto within 5 % of the spline; Auto at most 1.1x
+      // the spline at 5-10 frames and 0.35x at 40-80; Auto at most 1.1x the best single method.
+      auto rmseOf = [&](int v)
+      {
+        return std::sqrt(scores[v].SquaredError / std::max<long long>(1, scores[v].Samples));
+      };
+      int best = -1;
+      for (int v = 0; v < VariantCount - 1; ++v)
+      {
+        if (wanted(v) && scores[v].Samples > 0 && (best < 0 || rmseOf(v) < rmseOf(best)))
+        {
+          best = v;
+        }
+      }
+      const int autoV = VariantCount - 1, bezierAuto = 2;
+      auto ratio = [&](bool ok, double num, double den)
+      {
+        char text[32] = "-";
+        if (ok)
+        {
+          std::snprintf(text, sizeof text, "%.3f", num / den);
+        }
+        return std::string(text);
+      };
+      char line[256];
+      std::snprintf(line, sizeof line, "| %s | %d | %s | %s | %s (%s) |\n", name.c_str(), L,
+                    ratio(wanted(bezierAuto), rmseOf(bezierAuto), splineRmse).c_str(),
+                    ratio(wanted(autoV), rmseOf(autoV), splineRmse).c_str(),
+                    ratio(wanted(autoV) && best >= 0, rmseOf(autoV),
+                          best >= 0 ? rmseOf(best) : 1.0)
+                      .c_str(),
+                    best >= 0 ? Variants[best].Name : "-");
+      summary += line;
       std::fflush(stdout);
     }
   }
+  std::printf("\n| take | gap | bezier a=auto / spline | auto / spline | auto / best single "
+              "(best single) |\n|---|---|---|---|---|\n%s",
+              summary.c_str());
   return failures ? 1 : 0;
 }

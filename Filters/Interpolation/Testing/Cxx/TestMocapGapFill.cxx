@@ -424,3 +424,70 @@ TEST(vtkMocapGapFill, RealMarkerTakeHiddenGap)
   EXPECT_LT(spline, 4.0);
   EXPECT_LT(autoFill, 4.0);
 }
+
+TEST(vtkMocapGapFill, SensorRigBonesFromTheBodyMap)
+{
+  // A sensor rig without JointParents: waist, back, left elbow and left hand sensors. The
+  // forearm (elbow -> hand, 0.25 m) swings about the fixed elbow; the hand sensor's +x lies
+  // along it (mocap::body::BoneAxis) and it turns about that axis as well. 20 frames of the
+  // hand are hidden: the spline cuts the circle's chord, the body map's segment puts the hand
+  // back at the forearm's length and BoneAxis turns its slerped orientation onto the forearm.
+  const vtkIdType frames = 100;
+  vtkNew<vtkPolyData> take;
+  ASSERT_TRUE(vtkMocapTake::Initialize(take, frames, 4, true));
+  const char* names[] = { "waist", "back", "LeftElbow", "LeftHand" };
+  for (int j = 0; j < 4; ++j)
+  {
+    vtkMocapTake::SetJoint(take, j, names[j], -1);
+  }
+  vtkMocapTake::SetFrameRate(take, 100.0);
+  vtkMocapTake::SetUnits(take, "m");
+  mocap::TakeView view;
+  std::string error;
+  ASSERT_TRUE(view.Bind(take, error)) << error;
+  const Eigen::Vector3d elbow(0.3, 1.3, 0.0);
+  auto swing = [](vtkIdType f) { return 0.03 * static_cast<double>(f); }; // radians
+  for (vtkIdType f = 0; f < frames; ++f)
+  {
+    const double a = swing(f);
+    const Eigen::Vector3d bone(std::cos(a), -std::sin(a), 0.0); // in the x-y plane
+    view.Position(f, 0) = Eigen::Vector3d(0.0, 1.0, 0.0);
+    view.Position(f, 1) = Eigen::Vector3d(0.0, 1.4, 0.0);
+    view.Position(f, 2) = elbow;
+    view.Position(f, 3) = elbow + 0.25 * bone;
+    const Eigen::Quaterniond twist(
+      Eigen::AngleAxisd(0.02 * static_cast<double>(f), Eigen::Vector3d::UnitX()));
+    const Eigen::Quaterniond q =
+      Eigen::Quaterniond(Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitZ())) * twist;
+    for (int j = 0; j < 4; ++j)
+    {
+      view.SetOrientation(f, j, j == 3 ? q : Eigen::Quaterniond::Identity());
+    }
+  }
+  for (vtkIdType f = 40; f < 60; ++f)
+  {
+    view.Valid()[f * 4 + 3] = 0;
+  }
+  vtkNew<vtkMocapGapFill> filter;
+  filter->SetMethod(vtkMocapGapFill::CubicSpline);
+  filter->SetInputData(take);
+  filter->Update();
+  mocap::TakeView out;
+  ASSERT_TRUE(out.Bind(filter->GetOutput(), error)) << error;
+  double worstAxis = 0.0, worstLength = 0.0;
+  for (vtkIdType f = 40; f < 60; ++f)
+  {
+    ASSERT_EQ(out.Valid(f, 3), 2);
+    const Eigen::Vector3d bone = out.Position(f, 3) - out.Position(f, 2);
+    worstLength = std::max(worstLength, std::abs(bone.norm() - 0.25));
+    const Eigen::Vector3d x = out.Orientation(f, 3) * Eigen::Vector3d::UnitX();
+    worstAxis = std::max(worstAxis, std::acos(std::min(1.0, x.dot(bone.normalized()))));
+  }
+  EXPECT_LT(worstLength, 1e-9);
+  EXPECT_LT(worstAxis, 1e-7);
+  // Without the body map the rig has no segments: the spline's chord stays (shorter bone).
+  filter->UseBodyMapOff();
+  filter->Update();
+  ASSERT_TRUE(out.Bind(filter->GetOutput(), error)) << error;
+  EXPECT_GT(std::abs((out.Position(50, 3) - out.Position(50, 2)).norm() - 0.25), 1e-4);
+}

@@ -202,3 +202,56 @@ TEST(vtkMocapJointAngles, PlugInGaitFlexionAgreesWithVicon)
     EXPECT_GT(r, minimum[p]) << pairs[p][1];
   }
 }
+
+TEST(vtkMocapJointAngles, SensorRigFromSensorOrientations)
+{
+  // Eleven sensors in the sensor-rig convention (x to the subject's left, y up, z forward in the
+  // reference pose: standing, arms out). Frame 0 is that pose; in frame 1 the left thigh (knee
+  // sensor) swings forward 30 degrees and the left shank (foot sensor) 40 back from it, and
+  // the right forearm (hand sensor) swings forward in the horizontal plane to point ahead.
+  const char* names[] = { "waist",     "back",      "head",     "LeftElbow", "RightElbow",
+                          "LeftHand",  "RightHand", "LeftKnee", "RightKnee", "LeftFoot",
+                          "RightFoot" };
+  const int J = 11;
+  vtkNew<vtkPolyData> take;
+  ASSERT_TRUE(vtkMocapTake::Initialize(take, 2, J, true));
+  for (int j = 0; j < J; ++j)
+  {
+    vtkMocapTake::SetJoint(take, j, names[j], -1);
+  }
+  vtkMocapTake::SetFrameRate(take, 100.0);
+  vtkMocapTake::SetUnits(take, "m");
+  mocap::TakeView view;
+  std::string error;
+  ASSERT_TRUE(view.Bind(take, error)) << error;
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY();
+  for (vtkIdType f = 0; f < 2; ++f)
+  {
+    for (int j = 0; j < J; ++j)
+    {
+      view.Position(f, j) = Eigen::Vector3d(0.1 * j, 1.0, 0.0);
+      view.SetOrientation(f, j, Eigen::Quaterniond::Identity());
+    }
+  }
+  view.SetOrientation(1, 7, Eigen::Quaterniond(About(X, -30)));  // LeftKnee: thigh forward
+  view.SetOrientation(1, 9, Eigen::Quaterniond(About(X, 10)));   // LeftFoot: -30 + 40
+  view.SetOrientation(1, 6, Eigen::Quaterniond(About(Y, 90)));   // RightHand: forearm ahead
+  vtkNew<vtkMocapJointAngles> angles;
+  angles->SetInputData(take);
+  angles->Update();
+  vtkTable* t = angles->GetOutput();
+  ASSERT_EQ(t->GetNumberOfRows(), 2);
+  for (const char* column : { "LeftHip.flexion", "LeftKnee.flexion", "RightElbow.flexion",
+                              "LeftElbow.flexion", "RightKnee.flexion" })
+  {
+    EXPECT_NEAR(t->GetValueByName(0, column).ToDouble(), 0.0, 1e-9) << column;
+  }
+  EXPECT_NEAR(t->GetValueByName(1, "LeftHip.flexion").ToDouble(), 30.0, 1e-9);
+  EXPECT_NEAR(t->GetValueByName(1, "LeftHip.abduction").ToDouble(), 0.0, 1e-9);
+  EXPECT_NEAR(t->GetValueByName(1, "LeftKnee.flexion").ToDouble(), 40.0, 1e-9);
+  EXPECT_NEAR(t->GetValueByName(1, "RightElbow.flexion").ToDouble(), 90.0, 1e-9);
+  EXPECT_NEAR(t->GetValueByName(1, "RightKnee.flexion").ToDouble(), 0.0, 1e-9);
+  // The T-pose is 90 degrees of shoulder abduction; no sensor turns with the foot: no ankle.
+  EXPECT_NEAR(std::abs(t->GetValueByName(0, "LeftShoulder.abduction").ToDouble()), 90.0, 1e-6);
+  EXPECT_TRUE(std::isnan(t->GetValueByName(1, "LeftAnkle.flexion").ToDouble()));
+}
