@@ -183,8 +183,7 @@ bool EncodeMotion(const Document& doc, const EncodeInput& input, double* motion,
         {
           if (!IsRotation(joint.Channels[c]))
           {
-            const int a = ChannelAxis(joint.Channels[c]);
-            const double v = translation[a] - joint.Offset[a];
+            const double v = translation[ChannelAxis(joint.Channels[c])];
             same = std::fabs(v - h[c]) <= 1e-9 * std::max(1.0, std::fabs(v));
           }
         }
@@ -208,8 +207,9 @@ bool EncodeMotion(const Document& doc, const EncodeInput& input, double* motion,
         }
         else
         {
-          const int a = ChannelAxis(ch);
-          out[c] = translation[a] - joint.Offset[a];
+          // The reader's rule (MocapBVHKinematics): a position channel holds the joint's whole
+          // local translation on its axis, replacing OFFSET there.
+          out[c] = translation[ChannelAxis(ch)];
         }
       }
       if (!axes.empty())

@@ -3,7 +3,8 @@
 // inverse of MocapBVHKinematics: a joint's local rotation is parent^-1 * global, split into its
 // rotation channels in the order they are listed (Euler angles of that order, on the branch
 // nearest the reference: the original row where it still reproduces the pose, else the frame
-// before); position channels are the local translation minus OFFSET. VTK-free.
+// before); position channels are the local translation itself (it replaces OFFSET on
+// their axes, as the reader has it). VTK-free.
 #ifndef MocapBVHEncoder_h
 #define MocapBVHEncoder_h
 

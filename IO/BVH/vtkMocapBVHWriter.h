@@ -10,10 +10,10 @@
  * or 6 channels, or any other, per joint) and rotation orders. Each joint's channels are
  * solved from the take's global poses: local rotation = parent^-1 * global, split into Euler
  * angles of the joint's own order (on the branch nearest the frame before, so angles do not
- * jump by 360 degrees); position channels = the local translation minus OFFSET. Where the
- * original motion row (`BVH:Motion`) still reproduces a joint's pose, its numbers are written
- * as they were, so a BVH read and written unchanged reads back to the same joint angles to
- * the precision written.
+ * jump by 360 degrees); position channels = the local translation (replacing OFFSET on their
+ * axes, as the reader takes them). Where the original motion row (`BVH:Motion`) still
+ * reproduces a joint's pose, its numbers are written as they were, so a BVH read and written
+ * unchanged reads back to the same joint angles to the precision written.
  *
  * A take with orientations but no BVH layout gets the default layout: every root has 6
  * channels (Xposition Yposition Zposition Zrotation Xrotation Yrotation), every other joint 3

@@ -89,7 +89,9 @@ def forward_kinematics(joints, motion):
             if channel.endswith("rotation"):
                 local = local @ elementary(channel[0].upper(), column)
             else:
-                translation[:, "XYZ".index(channel[0].upper())] += column
+                # a position channel is the joint's whole local translation on its axis: it
+                # replaces OFFSET there (Blender's and bvhio's reading; BVH.md)
+                translation[:, "XYZ".index(channel[0].upper())] = column
         p = joint["parent"]
         if p < 0:
             rotations[:, j] = local

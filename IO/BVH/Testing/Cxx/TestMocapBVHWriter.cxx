@@ -124,6 +124,47 @@ TEST(MocapBVHWriter, EveryCorpusFileReadsBackToTheSameAngles)
   }
 }
 
+TEST(MocapBVHWriter, PositionChannelsOnEveryJointReadBackToTheSamePoses)
+{
+  // MotionBuilder and the Bandai Namco dataset put 6 channels on every joint, and the root has a
+  // non-zero OFFSET: a position channel is the joint's whole local translation (it replaces
+  // OFFSET, as the reader takes it), so the writer must not subtract OFFSET from it. Written
+  // twice: with the original rows as hints, and solved from the poses alone.
+  const std::string source = mocap::testing::WriteTemporaryFile("six-channels.bvh",
+    "HIERARCHY\nROOT Hips\n{\n OFFSET 0 90 0\n"
+    " CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
+    " JOINT Spine\n {\n  OFFSET 0 10 0\n"
+    "  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+    "  End Site\n  {\n   OFFSET 0 30 0\n  }\n }\n"
+    " JOINT LeftUpLeg\n {\n  OFFSET 10 -5 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "  End Site\n  {\n   OFFSET 0 -40 0\n  }\n }\n}\n"
+    "MOTION\nFrames: 2\nFrame Time: 0.0333333\n"
+    "1 90 2 10 20 30 0 10 0 5 -5 15 45 10 -10\n"
+    "2 91 3 11 21 31 0.5 10.5 0.25 6 -6 16 40 12 -11\n");
+  auto in = Read(source);
+  // Frame 0: the root at its channels (1, 90, 2), not OFFSET + channels (1, 180, 2).
+  mocap::TakeView view;
+  std::string error;
+  ASSERT_TRUE(view.Bind(in, error)) << error;
+  EXPECT_NEAR(view.Position(0, 0).y(), 90.0, 1e-12);
+  for (const bool hints : { true, false })
+  {
+    auto take = Read(source);
+    if (!hints)
+    {
+      take->GetFieldData()->RemoveArray("BVH:Motion");
+    }
+    const std::string out = mocap::testing::TemporaryFile(
+      hints ? "six-channels-hinted.bvh" : "six-channels-solved.bvh");
+    ASSERT_TRUE(Write(take, out));
+    auto back = Read(out);
+    double angle = 0, distance = 0;
+    Compare(in, back, angle, distance);
+    EXPECT_LT(angle, 1e-6) << (hints ? "hinted" : "solved");
+    EXPECT_LT(distance, 1e-4) << (hints ? "hinted" : "solved");
+  }
+}
+
 TEST(MocapBVHWriter, EditedPosesAreSolvedInEachJointsOwnOrder)
 {
   // Poses that no original row gives: every joint turned a little about a skew axis, so the
