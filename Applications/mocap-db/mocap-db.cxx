@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -473,6 +474,7 @@ int main(int argc, char** argv)
       // The query index first (no catalog to decode); the catalog when the index is not the
       // current catalog's.
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       std::vector<mocap::db::IndexedTake> indexed;
       bool used = false;
       if (!mocap::db::SelectFromIndex(
@@ -487,7 +489,8 @@ int main(int argc, char** argv)
           std::cerr << "query: query index read and select "
                     << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
                          .count()
-                    << " s, " << indexed.size() << " matched\n";
+                    << " s (CPU " << static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC
+                    << " s), " << indexed.size() << " matched\n";
         }
         if (json)
         {

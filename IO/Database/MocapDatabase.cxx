@@ -518,13 +518,33 @@ std::string IndexedTakesToJSON(const std::vector<IndexedTake>& takes)
   return out + "]";
 }
 
+namespace
+{
+// The fields a query names, collected while it is parsed (Query::Parse takes a plain
+// function), so that each take's record is built from those columns only.
+thread_local std::set<std::string>* NamedFields = nullptr;
+bool IsQueryFieldNamed(const std::string& name, bool& isNumber)
+{
+  const bool known = IsQueryField(name, isNumber);
+  if (known && NamedFields)
+  {
+    NamedFields->insert(name);
+  }
+  return known;
+}
+} // namespace
+
 bool SelectFromIndex(const std::string& folder, const std::string& query,
   std::vector<IndexedTake>& out, bool& used, std::string& error)
 {
   out.clear();
   used = false;
   Query q;
-  if (!q.Parse(query, &IsQueryField, error))
+  std::set<std::string> named = { "name", "format", "tag", "frames", "frame_rate", "duration" };
+  NamedFields = &named;
+  const bool parsed = q.Parse(query, &IsQueryFieldNamed, error);
+  NamedFields = nullptr;
+  if (!parsed)
   {
     error = "query: " + error;
     return false;
@@ -532,10 +552,25 @@ bool SelectFromIndex(const std::string& folder, const std::string& query,
   bool ok = false;
   const json identity = CatalogIdentity((fs::path(folder) / CatalogFile).string(), ok);
   std::string bytes;
-  std::string why;
-  if (!ok || !ReadWholeFile((fs::path(folder) / QueryIndexFile).string(), bytes, why))
   {
-    return true;
+    const std::string path = (fs::path(folder) / QueryIndexFile).string();
+    const int fd = ok ? ::open(path.c_str(), O_RDONLY | O_CLOEXEC) : -1;
+    struct stat info;
+    if (fd < 0)
+    {
+      return true;
+    }
+    bool read = ::fstat(fd, &info) == 0 && info.st_size > 0 && info.st_size < (1ll << 32);
+    if (read)
+    {
+      bytes.resize(static_cast<std::size_t>(info.st_size));
+      read = ::pread(fd, &bytes[0], bytes.size(), 0) == static_cast<ssize_t>(bytes.size());
+    }
+    ::close(fd);
+    if (!read)
+    {
+      return true;
+    }
   }
   try
   {
@@ -548,20 +583,44 @@ bool SelectFromIndex(const std::string& folder, const std::string& query,
     const std::size_t n = index.at("takes").get<std::size_t>();
     const json& numbers = index.at("numbers");
     const json& texts = index.at("texts");
-    const json& records = index.at("json");
-    if (records.size() != n)
+    const auto& blob = index.at("json").get_binary();
+    const auto& offsets = index.at("json_offsets").get_binary();
+    if (offsets.size() != (n + 1) * sizeof(std::uint64_t))
     {
       return true;
     }
-    std::vector<std::pair<std::string, const json*>> numberColumns;
-    std::vector<std::pair<std::string, const json*>> textColumns;
-    for (const auto& item : numbers.items())
+    auto offset = [&](std::size_t i) {
+      std::uint64_t at = 0;
+      std::memcpy(&at, offsets.data() + i * sizeof at, sizeof at);
+      return at;
+    };
+    for (std::size_t i = 0; i < n; ++i)
     {
-      if (item.value().size() != n)
+      if (offset(i) > offset(i + 1) || offset(i + 1) > blob.size())
       {
         return true;
       }
-      numberColumns.emplace_back(item.key(), &item.value());
+    }
+    struct NumberColumn
+    {
+      std::string Name;
+      const std::uint8_t* Values;
+      const std::uint8_t* Present;
+    };
+    std::vector<NumberColumn> numberColumns;
+    std::vector<std::pair<std::string, const json*>> textColumns;
+    for (const auto& item : numbers.items())
+    {
+      const auto& values = item.value().at("values").get_binary();
+      const auto& present = item.value().at("present").get_binary();
+      if (values.size() != n * sizeof(double) || present.size() != n)
+      {
+        return true;
+      }
+      if (named.count(item.key()))
+      {
+        numberColumns.push_back({ item.key(), values.data(), present.data() });
+      }
     }
     for (const auto& item : texts.items())
     {
@@ -569,7 +628,10 @@ bool SelectFromIndex(const std::string& folder, const std::string& query,
       {
         return true;
       }
-      textColumns.emplace_back(item.key(), &item.value());
+      if (named.count(item.key()))
+      {
+        textColumns.emplace_back(item.key(), &item.value());
+      }
     }
     std::vector<IndexedTake> found;
     for (std::size_t i = 0; i < n; ++i)
@@ -577,10 +639,11 @@ bool SelectFromIndex(const std::string& folder, const std::string& query,
       QueryRecord record;
       for (const auto& column : numberColumns)
       {
-        const json& v = (*column.second)[i];
-        if (!v.is_null())
+        if (column.Present[i])
         {
-          record.Numbers[column.first] = v.get<double>();
+          double v = 0;
+          std::memcpy(&v, column.Values + i * sizeof v, sizeof v);
+          record.Numbers[column.Name] = v;
         }
       }
       for (const auto& column : textColumns)
@@ -610,7 +673,8 @@ bool SelectFromIndex(const std::string& folder, const std::string& query,
       take.Frames = static_cast<long long>(record.Numbers["frames"]);
       take.FrameRate = record.Numbers["frame_rate"];
       take.Duration = record.Numbers["duration"];
-      take.JSON = records[i].get<std::string>();
+      take.JSON.assign(reinterpret_cast<const char*>(blob.data()) + offset(i),
+        static_cast<std::size_t>(offset(i + 1) - offset(i)));
       found.push_back(std::move(take));
     }
     out = std::move(found);
@@ -683,17 +747,24 @@ bool ComputeFeatures(vtkPolyData* take, TakeFeatures& features, std::vector<floa
   features.FrameRate = vtkMocapTake::GetFrameRate(take);
   features.StartTime = vtkMocapTake::GetStartTime(take);
   features.Duration = features.FrameRate > 0 ? features.Frames / features.FrameRate : 0.0;
-  // A take whose frames keep their own times (a TRC's Time column, which need not follow the
-  // rate: OpenSim's std_walking2_markers keeps every 10th row's time) lasts from its first
-  // time to its last.
+  // A take whose frames keep their own times off the rate's grid (a TRC's Time column:
+  // OpenSim's std_walking2_markers keeps every 10th row's time at "250 Hz") lasts from its
+  // first time to its last. Times on the grid (to a quarter frame) keep frames / rate, so
+  // a TRC and the C3D it came from agree.
   auto* times = vtkDataArray::SafeDownCast(
     take->GetFieldData()->GetAbstractArray(mocap::arrays::FrameTimes));
-  if (times && features.Frames > 0 && times->GetNumberOfTuples() == features.Frames &&
-    times->GetNumberOfComponents() == 1)
+  if (times && features.Frames > 0 && features.FrameRate > 0 &&
+    times->GetNumberOfTuples() == features.Frames && times->GetNumberOfComponents() == 1)
   {
     const double first = times->GetComponent(0, 0);
     const double last = times->GetComponent(features.Frames - 1, 0);
-    if (std::isfinite(first) && std::isfinite(last) && last >= first)
+    bool offGrid = false;
+    for (vtkIdType f = 0; f < features.Frames && !offGrid; ++f)
+    {
+      const double expected = first + static_cast<double>(f) / features.FrameRate;
+      offGrid = !(std::fabs(times->GetComponent(f, 0) - expected) <= 0.25 / features.FrameRate);
+    }
+    if (offGrid && std::isfinite(first) && std::isfinite(last) && last >= first)
     {
       features.Duration = last - first;
     }
@@ -1309,9 +1380,39 @@ bool Database::WriteQueryIndex(std::string& error) const
       column.push_back(json::array());
     }
   }
+  // Numbers as binary columns (N doubles and N presence bytes) and the records' texts as one
+  // blob with N + 1 offsets: decoding them is a copy each, not a node per value.
+  json binaryNumbers = json::object();
+  for (auto& column : numbers.items())
+  {
+    std::vector<std::uint8_t> values(n * sizeof(double));
+    std::vector<std::uint8_t> present(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const json& v = column.value()[i];
+      const double d = v.is_null() ? 0.0 : v.get<double>();
+      present[i] = v.is_null() ? 0 : 1;
+      std::memcpy(values.data() + i * sizeof(double), &d, sizeof(double));
+    }
+    binaryNumbers[column.key()] = { { "values", json::binary(std::move(values)) },
+      { "present", json::binary(std::move(present)) } };
+  }
+  std::vector<std::uint8_t> blob;
+  std::vector<std::uint8_t> offsets((n + 1) * sizeof(std::uint64_t));
+  for (std::size_t i = 0; i <= n; ++i)
+  {
+    const std::uint64_t at = blob.size();
+    std::memcpy(offsets.data() + i * sizeof(std::uint64_t), &at, sizeof at);
+    if (i < n)
+    {
+      const std::string& text = records[i].get_ref<const std::string&>();
+      blob.insert(blob.end(), text.begin(), text.end());
+    }
+  }
   const json index = { { "format", QueryIndexFormat }, { "major", QueryIndexMajor },
-    { "catalog", identity }, { "takes", n }, { "numbers", numbers }, { "texts", texts },
-    { "json", records } };
+    { "catalog", identity }, { "takes", n }, { "numbers", binaryNumbers }, { "texts", texts },
+    { "json", json::binary(std::move(blob)) },
+    { "json_offsets", json::binary(std::move(offsets)) } };
   const std::vector<std::uint8_t> bytes = json::to_msgpack(index);
   return WriteText((fs::path(this->Folder) / QueryIndexFile).string(),
     std::string(bytes.begin(), bytes.end()), error);

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -166,16 +167,18 @@ bool IsBVHForwardKinematics(vtkPolyData* take, int threads, double& scale)
   }
   const std::size_t joints = in.Doc.Joints.size();
   // Blocks of about a million samples (56 MB of scratch), however many joints a frame has.
-  const std::size_t block = std::max<std::size_t>(1, (std::size_t(1) << 20) / joints);
-  std::vector<double> points(block * joints * 3);
-  std::vector<double> orientations(block * joints * 4);
+  // (no more than the take has: a database adds thousands of short takes).
+  const std::size_t block =
+    std::min(in.Frames, std::max<std::size_t>(1, (std::size_t(1) << 20) / joints));
+  std::unique_ptr<double[]> points(new double[block * joints * 3]);
+  std::unique_ptr<double[]> orientations(new double[block * joints * 4]);
   for (std::size_t first = 0; first < in.Frames; first += block)
   {
     const std::size_t n = std::min(block, in.Frames - first);
     bvh::ForwardKinematics(in.Doc, in.Motion + first * in.Doc.ChannelCount, n, scale,
-      points.data(), orientations.data(), threads);
-    if (std::memcmp(points.data(), in.Points + first * joints * 3, n * joints * 3 * 8) != 0 ||
-      std::memcmp(orientations.data(), in.Orientations + first * joints * 4,
+      points.get(), orientations.get(), threads);
+    if (std::memcmp(points.get(), in.Points + first * joints * 3, n * joints * 3 * 8) != 0 ||
+      std::memcmp(orientations.get(), in.Orientations + first * joints * 4,
         n * joints * 4 * 8) != 0)
     {
       return false;

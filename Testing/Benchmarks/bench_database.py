@@ -14,6 +14,7 @@ import json
 import os
 import random
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -65,10 +66,17 @@ def make_takes(folder):
     return sizes
 
 
+CPU = []  # user + system seconds of the last timed command (the machine is shared)
+
+
 def timed(cmd):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True, env=ENV)
-    return time.perf_counter() - t, r
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    CPU.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return wall, r
 
 
 def main():
@@ -79,21 +87,55 @@ def main():
     mocapdb = os.path.join(BIN, "mocap-db")
 
     seconds, r = timed([mocapdb, "add", db, takes, "--stats"])
-    print("add: %.1f s (%.1f takes/s); %s" % (seconds, N / seconds, r.stderr.strip()))
+    print("add: %.1f s (%.1f takes/s), load average %.1f; %s" % (
+        seconds, N / seconds, os.getloadavg()[0], r.stderr.strip()))
+    print("  take files: %.1f MB for %.1f MB of BVH" % (
+        sum(os.path.getsize(os.path.join(db, "takes", f))
+            for f in os.listdir(os.path.join(db, "takes"))) / 1e6, size / 1e6))
 
     expr = "duration > 5 and frame_rate >= 60 and RightKnee.max > 5"
-    walls, selects, reads = [], [], []
+    # The program's own start (VTK and MPI libraries, no takes): a query of an empty database.
+    empty = os.path.join(WORK, "empty-db")
+    subprocess.run([mocapdb, "create", empty], check=True, capture_output=True)
+    starts, start_cpu = [], []
+    for _ in range(7):
+        starts.append(timed([mocapdb, "query", empty, expr, "--json"])[0])
+        start_cpu.append(CPU[-1])
+    # With the query index (what the program does), then with the catalog (index moved away).
+    walls, cpus, inner, inner_cpu, outputs = [], [], [], [], set()
     for _ in range(7):
         seconds, r = timed([mocapdb, "query", db, expr, "--json", "--stats"])
         walls.append(seconds)
+        cpus.append(CPU[-1])
+        m = re.search(r"query index read and select ([0-9.e-]+) s \(CPU ([0-9.e-]+) s\), "
+                      r"(\d+) matched", r.stderr)
+        inner.append(float(m.group(1)))
+        inner_cpu.append(float(m.group(2)))
+        matched = int(m.group(3))
+        outputs.add(r.stdout)
+    index = os.path.join(db, "mocapdb.index.msgpack")
+    os.rename(index, index + ".away")
+    cwalls, ccpus, selects, reads = [], [], [], []
+    for _ in range(7):
+        seconds, r = timed([mocapdb, "query", db, expr, "--json", "--stats"])
+        cwalls.append(seconds)
+        ccpus.append(CPU[-1])
         m = re.search(r"catalog read ([0-9.e-]+) s, select ([0-9.e-]+) s, (\d+) matched", r.stderr)
         reads.append(float(m.group(1)))
         selects.append(float(m.group(2)))
-        matched = int(m.group(3))
-    print("query '%s': %d of %d matched; median of 7: whole program %.1f ms, catalog read "
-          "%.1f ms, select %.2f ms" % (expr, matched, N, 1e3 * statistics.median(walls),
-                                       1e3 * statistics.median(reads),
-                                       1e3 * statistics.median(selects)))
+        outputs.add(r.stdout)
+    os.rename(index + ".away", index)
+    ms = lambda v: 1e3 * statistics.median(v)
+    print("query '%s': %d of %d matched; medians of 7 (load average %.1f):" % (
+        expr, matched, N, os.getloadavg()[0]))
+    print("  query index: read + select %.1f ms wall, %.1f ms CPU in the program; whole "
+          "program %.1f ms wall, %.1f ms CPU" % (ms(inner), ms(inner_cpu), ms(walls), ms(cpus)))
+    print("  catalog (index moved away): catalog read %.1f ms, select %.2f ms; whole program "
+          "%.1f ms wall, %.1f ms CPU" % (ms(reads), ms(selects), ms(cwalls), ms(ccpus)))
+    print("  the program's start (a query of an empty database): %.1f ms wall, %.1f ms CPU; "
+          "same output both ways: %s; index %.2f MB, catalog %.2f MB" % (
+              ms(starts), ms(start_cpu), len(outputs) == 1, os.path.getsize(index) / 1e6,
+              os.path.getsize(os.path.join(db, "mocapdb.msgpack")) / 1e6))
 
     clip = os.path.join(takes, "take0007.bvh")
     with open(clip) as f:
@@ -131,7 +173,8 @@ def main():
         same = reference is None or report == reference
         reference = reference or report
         print("batch index, %d rank(s): %.1f s (%.1f takes/s), exit %d, report identical to "
-              "1 rank: %s" % (ranks, seconds, N / seconds, r.returncode, same))
+              "1 rank: %s, load average %.1f" % (ranks, seconds, N / seconds, r.returncode, same,
+                                                 os.getloadavg()[0]))
 
 
 if __name__ == "__main__":

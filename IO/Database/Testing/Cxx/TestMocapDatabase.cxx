@@ -310,3 +310,21 @@ TEST(MocapDatabase, TheQueryIndexAnswersAsTheCatalogDoes)
   ASSERT_TRUE(mocap::db::SelectFromIndex(folder, "", indexed, used, error)) << error;
   EXPECT_FALSE(used);
 }
+
+// Times on the rate's grid keep frames / rate: OpenSim's subject01_static.trc, 300 rows at
+// 60 Hz, lasts 5 s, as a C3D of the same capture would.
+TEST(MocapDatabase, ADurationOnTheRatesGridIsFramesOverRate)
+{
+  MOCAP_CORPUS_FILE_OR_SKIP(trc, "opensim-models/Pipelines/Gait2354_Simbody/subject01_static.trc");
+  vtkNew<vtkMocapTRCReader> reader;
+  reader->SetFileName(trc.c_str());
+  reader->Update();
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 300);
+  mocap::db::TakeFeatures features;
+  std::vector<float> series;
+  std::size_t rows = 0;
+  std::string error;
+  ASSERT_TRUE(mocap::db::ComputeFeatures(reader->GetOutput(), features, series, rows, error))
+    << error;
+  EXPECT_NEAR(features.Duration, 300 / 60.0, 1e-9);
+}
