@@ -476,29 +476,12 @@ h5::Handle OpenTakeGroup(h5::Id file, const std::string& name, std::int64_t& fra
 // A double attribute of a take group ("frame_rate", "start_time"), `fallback` when absent.
 double DoubleAttribute(h5::Id group, const char* name, double fallback)
 {
-  if (!h5::HasAttribute(group, name))
-  {
-    return fallback;
-  }
-  h5::ErrorScope quiet;
   double value = fallback;
-  const hid_t attribute = H5Aopen(group, name, H5P_DEFAULT);
-  if (attribute >= 0)
-  {
-    const hid_t space = H5Aget_space(attribute);
-    const bool scalar = space >= 0 && H5Sget_simple_extent_npoints(space) == 1;
-    if (!scalar || H5Aread(attribute, H5T_NATIVE_DOUBLE, &value) < 0 || !std::isfinite(value))
-    {
-      value = fallback;
-    }
-    if (space >= 0)
-    {
-      H5Sclose(space);
-    }
-    H5Aclose(attribute);
-  }
-  H5Eclear2(H5E_DEFAULT);
-  return value;
+  std::string error;
+  return h5::HasAttribute(group, name) && h5::ReadDoubleAttribute(group, name, value, error) &&
+      std::isfinite(value)
+    ? value
+    : fallback;
 }
 } // namespace
 
