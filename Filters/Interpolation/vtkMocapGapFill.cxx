@@ -29,8 +29,8 @@ vtkStandardNewMacro(vtkMocapGapFill);
 
 namespace
 {
-// Segments and bone axes of a take without JointParents, from its body map: the roles that are
-// one joint of the take (a sensor, a marker) with a parent role that is one joint too.
+// Segments and bone axes of a sensor rig (a take without JointParents), from its body map: the
+// roles that are one sensor of the take with a parent role that is one sensor too.
 void BodyMapSegments(const mocap::TakeView& view, mocap::interp::TakeArrays& take)
 {
   using namespace mocap::body;
@@ -42,9 +42,11 @@ void BodyMapSegments(const mocap::TakeView& view, mocap::interp::TakeArrays& tak
   vtkNew<vtkMocapBodyMap> resolver;
   BodyMap map;
   std::string error;
-  if (!resolver->Resolve(view, all, map, error))
+  if (!resolver->Resolve(view, all, map, error) || map.Name != "sensor-rig")
   {
-    return; // no body: nothing to restore
+    // No body, or skin markers: their distances are not kept to the millimetre (on
+    // PlugInC3D.c3d restoring LKNE-LANK / RKNE-RANK made Auto's 10-frame fills 24 % worse).
+    return;
   }
   const auto& names = view.JointNames();
   std::array<int, RoleCount> joint;
@@ -63,7 +65,7 @@ void BodyMapSegments(const mocap::TakeView& view, mocap::interp::TakeArrays& tak
       joint[r] = static_cast<int>(it - names.begin());
     }
   }
-  const bool rig = map.Name == "sensor-rig" && take.Orientations;
+  const bool rig = take.Orientations != nullptr;
   for (int r = 0; r < RoleCount; ++r)
   {
     const int parent = RoleParent(static_cast<Role>(r));

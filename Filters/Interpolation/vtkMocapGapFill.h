@@ -19,12 +19,12 @@
  *   Fit (2); Alpha 5 (used when AlphaMode is Given).
  * - MaxGap: 0 frames (no limit).
  * - RestoreSegmentLengths: on. CorrectOrientations: on.
- * - UseBodyMap: on. A take without `JointParents` (a sensor rig, a marker take) gets its
- *   segments from the body map (vtkMocapBodyMap "auto", Filters/Body): each role that is one
- *   joint of the take, with a parent role (mocap::body::RoleParent) that is one joint too, is a
- *   segment whose length is restored. On a sensor rig the orientation correction uses
- *   mocap::body::BoneAxis (e.g. the left hand sensor's +x lies along elbow -> hand) instead of
- *   bone axes learned from the take.
+ * - UseBodyMap: on. A sensor rig (a take without `JointParents` whose body map,
+ *   vtkMocapBodyMap "auto" of Filters/Body, is "sensor-rig") gets its segments from the map:
+ *   each role that is one sensor of the take, with a parent role (mocap::body::RoleParent)
+ *   that is one sensor too, is a segment whose length is restored, and the orientation
+ *   correction uses mocap::body::BoneAxis (e.g. the left hand sensor's +x lies along
+ *   elbow -> hand). Marker takes get no segments (skin markers do not keep their distances).
  * - Frame-range mode (for editing seams): SetFrameRange(first, last) fills frames first..last
  *   of every joint from the frames around them, whatever their Valid, and touches no other
  *   gap; ClearFrameRange() (the default) fills the take's own gaps.
