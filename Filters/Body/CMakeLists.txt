@@ -3,9 +3,11 @@ set(classes
   vtkMocapBodyMap)
 
 set(nowrap_classes
-  MocapBody)
+  MocapBody
+  MocapBodyFunctional)
 
 set(sources
+  MocapBodyClusters.cxx
   MocapBodyEvaluate.cxx
   MocapBodyJSON.cxx
   MocapBodyMarkerSets.cxx

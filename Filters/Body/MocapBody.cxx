@@ -90,6 +90,7 @@ std::vector<std::string> BuiltinMapNames()
   {
     out.push_back(m);
   }
+  out.push_back("clusters");
   return out;
 }
 
@@ -158,6 +159,10 @@ bool MakeBuiltinMap(const std::string& name, const std::vector<std::string>& joi
   {
     known = MakeIMUMap(jointNames, hasOrientation, rig, map);
   }
+  else if (key == "clusters")
+  {
+    known = MakeClusterMap(jointNames, map);
+  }
   else
   {
     known = MakeSkeletonMap(key, jointNames, hasOrientation, map) ||
@@ -198,7 +203,7 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
     MakeBuiltinMap(name, jointNames, hasOrientation, rig, markers, candidate, why);
     const auto lacked = MissingRoles(candidate, required);
     const std::size_t given = required.size() - lacked.size();
-    const bool markerSet =
+    const bool markerSet = name == "clusters" ||
       std::find(markerSets.begin(), markerSets.end(), name) != markerSets.end();
     const auto score = std::make_tuple(given, markerSet ? 0 : 1, MarkerSetVote(name, jointNames));
     if (given > 0 && score > best)
@@ -227,7 +232,7 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
       error = "no body map matches: missing every role (no built-in map - sensor rig, IMUs, "
               "skeletons, " +
         std::to_string(MarkerSetNames().size()) +
-        " marker sets - knows a joint or marker name of this take: " + some +
+        " marker sets, segment clusters - knows a joint or marker name of this take: " + some +
         (jointNames.size() > 6 ? ", ..." : "") + "; give a user body map)";
       return false;
     }

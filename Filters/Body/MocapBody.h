@@ -55,6 +55,8 @@ MOCAPVTKFILTERSBODY_EXPORT const char* RoleName(Role role);
 MOCAPVTKFILTERSBODY_EXPORT bool RoleFromName(const std::string& name, Role& role);
 
 /// A direction between two centroids of markers (or joints): from -> to.
+/// "@RightHip" in From / To stands for the position of a role fixed in a segment
+/// (PositionSource::Fixed or Functional), e.g. a pelvis levelled between functional hip centres.
 struct AxisFromPoints
 {
   int Axis = -1; ///< 0 = x, 1 = y, 2 = z of the frame being built
@@ -105,10 +107,20 @@ struct PositionSource
     None,         ///< the role is not mapped
     Points,       ///< the centroid of `Names`, plus `Offset` in frame `OffsetFrame`
     HipRegression, ///< Bell, Brand & Pedersen (1989) hip joint centre from the two ASIS markers
-    Segment ///< orientation only: the role `ParentRole` + `Length` along the sensor `Names[0]`'s
+    Segment, ///< orientation only: the role `ParentRole` + `Length` along the sensor `Names[0]`'s
             ///< segment axis (the up direction turned by the sensor's rotation since its first
             ///< valid frame, times `Sign`), + `Offset` in `OffsetFrame`; metres when the take
             ///< has no length unit
+    Fixed,  ///< a point fixed in a moving segment: `Names` is one oriented joint (a sensor: its
+            ///< position and Orientation) or three or more markers (a cluster, posed each frame
+            ///< by fitting `Reference`, their positions in the segment's frame); `Offset` is
+            ///< the point in the segment's frame, in the take's length unit
+    Functional ///< a joint centre from the take's own motion (MocapBodyFunctional.h): the
+               ///< centre of rotation of segment `Distal` (SCoRE), or of the positions of role
+               ///< `DistalRole` (sphere fit), in segment `Names` (a sensor or a cluster, as for
+               ///< Fixed). ResolveRestPoseAlignments turns it into a Fixed source when the fit
+               ///< passes its quality test and into `Fallback` (or None) otherwise; until then it
+               ///< evaluates as `Fallback`
   };
   Kind Type = None;
   /// Points: the joints / markers averaged. HipRegression: {left ASIS, right ASIS}.
@@ -127,6 +139,27 @@ struct PositionSource
   double Length = 0.0;
   /// Segment: +1 the segment points up in the neutral pose (the trunk), -1 down (limbs).
   double Sign = -1.0;
+  /// Fixed (a cluster): the markers `Names` in the segment's frame, in the take's length unit.
+  std::vector<Eigen::Vector3d> Reference;
+  /// Functional: the distal segment (one sensor or three or more markers) for SCoRE ...
+  std::vector<std::string> Distal;
+  /// ... or the role whose positions are fitted by a sphere (-1: none).
+  int DistalRole = -1;
+  /// Functional: where the role comes from when the motion does not determine the centre (at
+  /// most one entry; none: the role is then missing).
+  std::vector<PositionSource> Fallback;
+};
+
+/// The quality test of a functional joint centre (Documentation/BodyModel.md).
+struct FunctionalSettings
+{
+  /// Use functional centres where a map offers them (false: always the fallback).
+  bool Enabled = true;
+  /// The joint must move at least this far (degrees; FunctionalFit::Range).
+  double MinimumRange = 20.0;
+  /// The fit's RMS residual must be at most this fraction of its radius (the distance from the
+  /// centre to the distal segment or point).
+  double MaximumRelativeRms = 0.1;
 };
 
 /// Which joints, markers or sensors of a take play each role.
@@ -144,6 +177,10 @@ struct BodyMap
   /// The world's up direction the map assumes, or zero for the take's UpAxis (OpenSense IMU
   /// orientations are in a Z-up world whatever the file says).
   Eigen::Vector3d Up = Eigen::Vector3d::Zero();
+  /// The quality test of the map's functional joint centres.
+  FunctionalSettings Functional;
+  /// Per Functional role: the note of its fallback (where it comes from when the fit fails).
+  std::array<std::string, RoleCount> FallbackNotes;
 
   bool HasRole(Role role) const
   {
@@ -326,8 +363,18 @@ MOCAPVTKFILTERSBODY_EXPORT bool BodyJoints(const TakeView& view, const BodyMap& 
  * (AlignmentType Given), so that EvaluateBodyMap can then run on any range of frames at a cost
  * proportional to the range (the rest-pose alignment itself averages over the whole take).
  */
-MOCAPVTKFILTERSBODY_EXPORT bool ResolveRestPoseAlignments(
-  const TakeView& view, BodyMap& map, const Eigen::Vector3d& up, std::string& error);
+MOCAPVTKFILTERSBODY_EXPORT bool ResolveRestPoseAlignments(const TakeView& view, BodyMap& map,
+  const Eigen::Vector3d& up, std::string& error, double metresPerUnit = 0.0);
+
+/**
+ * Fit every Functional role of `map` on the whole take (called by ResolveRestPoseAlignments):
+ * a role whose fit passes map.Functional's test becomes a Fixed source (the centre in its
+ * proximal segment's frame) and its note gives the method and the quality figures; otherwise
+ * it becomes its fallback (or missing) and the note says why. `metresPerUnit` as for
+ * EvaluateBodyMap (needed when a sphere-fitted role has an offset).
+ */
+MOCAPVTKFILTERSBODY_EXPORT bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map,
+  const Eigen::Vector3d& up, double metresPerUnit, std::string& error);
 } // namespace body
 } // namespace mocap
 

@@ -1,12 +1,14 @@
 // The body model's evaluation: a BodyMap on a take into role positions and the waist and back
 // frames, frame by frame.
 #include "MocapBody.h"
+#include "MocapBodyFunctional.h"
 #include "MocapBodyNames.h"
 
 #include "MocapTakeView.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace mocap
@@ -195,6 +197,195 @@ bool EvaluateSegment(const TakeView& view, const BodyMap& map, int ri, const Eig
   return true;
 }
 
+// A map whose Functional roles are their fallbacks (the map before ResolveFunctionalCentres).
+BodyMap WithFallbacks(const BodyMap& map)
+{
+  BodyMap out = map;
+  for (auto& p : out.Positions)
+  {
+    if (p.Type == PositionSource::Functional)
+    {
+      p = p.Fallback.empty() ? PositionSource() : PositionSource(p.Fallback.front());
+    }
+  }
+  return out;
+}
+
+bool IsRoleReference(const std::string& name)
+{
+  return !name.empty() && name[0] == '@';
+}
+
+// The take's joints and the map's roles ("@Role") named by a frame axis.
+bool ResolvePoints(const TakeView& view, const BodyMap& map, const std::vector<std::string>& names,
+  const char* what, std::vector<int>& joints, std::vector<int>& roles, std::string& error)
+{
+  std::vector<std::string> plain;
+  roles.clear();
+  for (const auto& n : names)
+  {
+    if (!IsRoleReference(n))
+    {
+      plain.push_back(n);
+      continue;
+    }
+    Role r;
+    if (!RoleFromName(n.substr(1), r))
+    {
+      error = std::string("body map: ") + what + " refers to \"" + n + "\", which is not a role";
+      return false;
+    }
+    const auto type = map.Positions[RoleIndex(r)].Type;
+    if (type != PositionSource::Fixed && type != PositionSource::None)
+    {
+      error = std::string("body map: ") + what + " refers to the role " + n.substr(1) +
+        ", which is not fixed in a segment";
+      return false;
+    }
+    roles.push_back(RoleIndex(r));
+  }
+  joints.clear();
+  if (plain.empty() && !roles.empty())
+  {
+    return true;
+  }
+  return Resolve(view, plain, what, joints, error);
+}
+
+// The centroid of joints and (already evaluated) role positions at pose frame f.
+bool PointCentroid(const TakeView& view, const BodyPose& pose, const std::vector<int>& joints,
+  const std::vector<int>& roles, vtkIdType f, vtkIdType takeFrame, double* out)
+{
+  double s[3] = { 0.0, 0.0, 0.0 };
+  if (!joints.empty() && !Centroid(view, joints, takeFrame, s))
+  {
+    return false;
+  }
+  const double nj = static_cast<double>(joints.size());
+  s[0] *= nj;
+  s[1] *= nj;
+  s[2] *= nj;
+  for (int r : roles)
+  {
+    const double* p = pose.Position(f, static_cast<Role>(r));
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return false;
+    }
+    s[0] += p[0];
+    s[1] += p[1];
+    s[2] += p[2];
+  }
+  const double n = nj + static_cast<double>(roles.size());
+  if (n == 0.0)
+  {
+    return false;
+  }
+  out[0] = s[0] / n;
+  out[1] = s[1] / n;
+  out[2] = s[2] / n;
+  return true;
+}
+
+// A segment's pose at take frame f: one oriented joint (a sensor), or a marker cluster fitted
+// to `reference`.
+bool SegmentPoseAt(const TakeView& view, const std::vector<int>& joints,
+  const std::vector<Eigen::Vector3d>& reference, vtkIdType f, SegmentPose& pose,
+  std::vector<Eigen::Vector3d>& scratch)
+{
+  pose.Valid = false;
+  if (reference.empty())
+  {
+    Eigen::Matrix3d r;
+    if (joints.size() != 1 || !OrientationAt(view, joints[0], f, r))
+    {
+      return false;
+    }
+    const Eigen::Vector3d t = view.Position(f, joints[0]);
+    if (!t.allFinite())
+    {
+      return false;
+    }
+    pose.R = r;
+    pose.T = t;
+    pose.Valid = true;
+    return true;
+  }
+  scratch.assign(joints.size(), Eigen::Vector3d::Constant(NaN));
+  for (std::size_t i = 0; i < joints.size(); ++i)
+  {
+    if (view.Valid(f, joints[i]) != 0)
+    {
+      scratch[i] = view.Position(f, joints[i]);
+    }
+  }
+  return FitClusterPose(reference, scratch, pose);
+}
+
+// A cluster's markers in its own frame: their positions, less their centroid, at the first
+// frame where all are present. False when there is none or fewer than three markers.
+bool ClusterReference(const TakeView& view, const std::vector<int>& joints,
+  std::vector<Eigen::Vector3d>& reference)
+{
+  reference.clear();
+  if (joints.size() < 3)
+  {
+    return false;
+  }
+  for (vtkIdType f = 0; f < view.Frames(); ++f)
+  {
+    double c[3];
+    if (!Centroid(view, joints, f, c))
+    {
+      continue;
+    }
+    for (int j : joints)
+    {
+      reference.push_back(view.Position(f, j) - Eigen::Vector3d(c[0], c[1], c[2]));
+    }
+    return true;
+  }
+  return false;
+}
+
+// A Fixed role on frames [first, first + pose.Frames).
+bool EvaluateFixed(const TakeView& view, const PositionSource& ps, int ri, vtkIdType first,
+  BodyPose& pose, std::string& error)
+{
+  const char* what = RoleName(static_cast<Role>(ri));
+  std::vector<int> joints;
+  if (!Resolve(view, ps.Names, what, joints, error))
+  {
+    return false;
+  }
+  if (ps.Reference.empty() && (joints.size() != 1 || !view.HasOrientation()))
+  {
+    error = std::string("body map: ") + what +
+      " is fixed in a segment that is neither one oriented joint nor a marker cluster";
+    return false;
+  }
+  if (!ps.Reference.empty() && ps.Reference.size() != joints.size())
+  {
+    error = std::string("body map: ") + what + " has a cluster reference of the wrong size";
+    return false;
+  }
+  SegmentPose seg;
+  std::vector<Eigen::Vector3d> scratch;
+  for (vtkIdType f = 0; f < pose.Frames; ++f)
+  {
+    if (!SegmentPoseAt(view, joints, ps.Reference, first + f, seg, scratch))
+    {
+      continue;
+    }
+    const Eigen::Vector3d p = seg.R * ps.Offset + seg.T;
+    double* out = pose.Positions.data() + (f * RoleCount + ri) * 3;
+    out[0] = p.x();
+    out[1] = p.y();
+    out[2] = p.z();
+  }
+  return true;
+}
+
 void StoreFrame(BodyPose& pose, vtkIdType f, int k, const Eigen::Matrix3d* r)
 {
   double* out = pose.FrameMatrices.data() + (f * FrameRoleCount + k) * 9;
@@ -209,6 +400,15 @@ bool EvaluateBodyMap(const TakeView& view, const BodyMap& map, double metresPerU
                      const Eigen::Vector3d& takeUp, BodyPose& pose, std::string& error,
                      vtkIdType firstFrame, vtkIdType numberOfFrames)
 {
+  for (const auto& p : map.Positions)
+  {
+    if (p.Type == PositionSource::Functional)
+    {
+      // Not resolved on this take: evaluate the fallbacks.
+      return EvaluateBodyMap(view, WithFallbacks(map), metresPerUnit, takeUp, pose, error,
+        firstFrame, numberOfFrames);
+    }
+  }
   const Eigen::Vector3d up = map.Up.isZero() ? takeUp : Eigen::Vector3d(map.Up.normalized());
   const vtkIdType first = std::max<vtkIdType>(0, std::min(firstFrame, view.Frames()));
   const vtkIdType frames = numberOfFrames < 0
@@ -235,7 +435,19 @@ bool EvaluateBodyMap(const TakeView& view, const BodyMap& map, double metresPerU
   }
   const double offsetScale = hasOffset ? map.OffsetUnit / metresPerUnit : 1.0;
 
-  // Frames first: positions may be offsets in them.
+  // Roles fixed in a segment first (frames may be built on them), then the frames (positions
+  // may be offsets in them).
+  for (int ri = 0; ri < RoleCount; ++ri)
+  {
+    if (map.Positions[ri].Type == PositionSource::Fixed)
+    {
+      if (!EvaluateFixed(view, map.Positions[ri], ri, first, pose, error))
+      {
+        return false;
+      }
+      pose.HasRole[ri] = true;
+    }
+  }
   for (int k = 0; k < FrameRoleCount; ++k)
   {
     const FrameSource& fs = map.Frames[k];
@@ -342,11 +554,12 @@ bool EvaluateBodyMap(const TakeView& view, const BodyMap& map, double metresPerU
     }
     else
     {
-      std::vector<int> pf, pt, sf, st;
-      if (!Resolve(view, fs.Primary.From, what, pf, error) ||
-          !Resolve(view, fs.Primary.To, what, pt, error) ||
-          (!fs.SecondaryIsUp && (!Resolve(view, fs.Secondary.From, what, sf, error) ||
-                                  !Resolve(view, fs.Secondary.To, what, st, error))))
+      std::vector<int> pf, pt, sf, st, rpf, rpt, rsf, rst;
+      if (!ResolvePoints(view, map, fs.Primary.From, what, pf, rpf, error) ||
+          !ResolvePoints(view, map, fs.Primary.To, what, pt, rpt, error) ||
+          (!fs.SecondaryIsUp &&
+            (!ResolvePoints(view, map, fs.Secondary.From, what, sf, rsf, error) ||
+              !ResolvePoints(view, map, fs.Secondary.To, what, st, rst, error))))
       {
         return false;
       }
@@ -369,8 +582,10 @@ bool EvaluateBodyMap(const TakeView& view, const BodyMap& map, double metresPerU
           d[1] = up.y();
           d[2] = up.z();
         }
-        if (Centroid(view, pf, vf, a) && Centroid(view, pt, vf, b) &&
-            (fs.SecondaryIsUp || (Centroid(view, sf, vf, c) && Centroid(view, st, vf, d))) &&
+        if (PointCentroid(view, pose, pf, rpf, f, vf, a) &&
+            PointCentroid(view, pose, pt, rpt, f, vf, b) &&
+            (fs.SecondaryIsUp || (PointCentroid(view, pose, sf, rsf, f, vf, c) &&
+                                   PointCentroid(view, pose, st, rst, f, vf, d))) &&
             CompleteFrame(fs.Primary.Axis, Eigen::Vector3d(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
                           fs.Secondary.Axis, Eigen::Vector3d(d[0] - c[0], d[1] - c[1], d[2] - c[2]),
                           r))
@@ -384,7 +599,7 @@ bool EvaluateBodyMap(const TakeView& view, const BodyMap& map, double metresPerU
   for (int ri = 0; ri < RoleCount; ++ri)
   {
     const PositionSource& ps = map.Positions[ri];
-    if (ps.Type == PositionSource::None)
+    if (ps.Type == PositionSource::None || ps.Type == PositionSource::Fixed)
     {
       continue;
     }
@@ -505,8 +720,12 @@ bool EvaluateBodyMap(const TakeView& view, const BodyMap& map, double metresPerU
 }
 
 bool ResolveRestPoseAlignments(const TakeView& view, BodyMap& map, const Eigen::Vector3d& up,
-                               std::string& error)
+                               std::string& error, double metresPerUnit)
 {
+  if (!ResolveFunctionalCentres(view, map, up, metresPerUnit, error))
+  {
+    return false;
+  }
   for (int k = 0; k < FrameRoleCount; ++k)
   {
     FrameSource& fs = map.Frames[k];
@@ -764,6 +983,208 @@ bool BodyJoints(const TakeView& view, const BodyMap& map, double metresPerUnit,
           QuaternionToWXYZ(view.Orientation(tf, copies[r]), q);
         }
       }
+    }
+  }
+  return true;
+}
+} // namespace body
+} // namespace mocap
+
+namespace mocap
+{
+namespace body
+{
+namespace
+{
+std::string Fixed1(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f", v);
+  return buf;
+}
+} // namespace
+
+bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map, const Eigen::Vector3d& up,
+  double metresPerUnit, std::string& error)
+{
+  bool any = false;
+  for (const auto& p : map.Positions)
+  {
+    any = any || p.Type == PositionSource::Functional;
+  }
+  if (!any)
+  {
+    return true;
+  }
+  const BodyMap fallbacks = WithFallbacks(map);
+  BodyPose distalPose;
+  bool distalEvaluated = false;
+  const vtkIdType frames = view.Frames();
+  // Up to 4000 frames spread over the take: enough for the fit, bounded cost.
+  const vtkIdType stride = std::max<vtkIdType>(1, frames / 4000);
+  std::vector<Eigen::Vector3d> scratch;
+  for (int ri = 0; ri < RoleCount; ++ri)
+  {
+    PositionSource& ps = map.Positions[ri];
+    if (ps.Type != PositionSource::Functional)
+    {
+      continue;
+    }
+    const char* what = RoleName(static_cast<Role>(ri));
+    const std::string fallbackNote =
+      map.FallbackNotes[ri].empty() ? std::string("missing") : map.FallbackNotes[ri];
+    auto useFallback = [&](const std::string& why) {
+      const PositionSource fallback =
+        ps.Fallback.empty() ? PositionSource() : PositionSource(ps.Fallback.front());
+      ps = fallback;
+      map.Notes[ri] = (fallback.Type == PositionSource::None ? "missing" : fallbackNote) +
+        " (functional centre not used: " + why + ")";
+    };
+    if (!map.Functional.Enabled)
+    {
+      useFallback("functional centres are off");
+      continue;
+    }
+    std::vector<int> prox, dist;
+    if (!Resolve(view, ps.Names, what, prox, error) ||
+      (!ps.Distal.empty() && !Resolve(view, ps.Distal, what, dist, error)))
+    {
+      return false;
+    }
+    // A segment is one oriented joint (a sensor) or a cluster of three or more markers.
+    std::vector<Eigen::Vector3d> proxRef, distRef;
+    const bool proxSensor = prox.size() == 1 && view.HasOrientation();
+    const bool distSensor = dist.size() == 1 && view.HasOrientation();
+    if ((!proxSensor && !ClusterReference(view, prox, proxRef)) ||
+      (!ps.Distal.empty() && !distSensor && !ClusterReference(view, dist, distRef)))
+    {
+      useFallback("a segment needs an oriented sensor or three markers present together");
+      continue;
+    }
+    std::vector<SegmentPose> a, b;
+    for (vtkIdType f = 0; f < frames; f += stride)
+    {
+      SegmentPose pa, pb;
+      SegmentPoseAt(view, prox, proxRef, f, pa, scratch);
+      a.push_back(pa);
+      if (!ps.Distal.empty())
+      {
+        SegmentPoseAt(view, dist, distRef, f, pb, scratch);
+        b.push_back(pb);
+      }
+    }
+    FunctionalFit fit;
+    bool fitted = false;
+    std::string method;
+    std::string distalName;
+    if (!ps.Distal.empty())
+    {
+      // Prior (used only along a hinge's axis): the point midway between the two segments.
+      Eigen::Vector3d p1 = Eigen::Vector3d::Zero(), p2 = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (std::size_t i = 0; i < a.size(); ++i)
+      {
+        if (a[i].Valid && b[i].Valid)
+        {
+          const Eigen::Vector3d mid = 0.5 * (a[i].T + b[i].T);
+          p1 += a[i].R.transpose() * (mid - a[i].T);
+          p2 += b[i].R.transpose() * (mid - b[i].T);
+          ++n;
+        }
+      }
+      if (n > 0)
+      {
+        fitted = FitSCoRE(a, b, p1 / n, p2 / n, fit);
+      }
+      method = "SCoRE";
+      distalName = names::JoinNames(ps.Distal);
+    }
+    else if (ps.DistalRole >= 0 && ps.DistalRole < RoleCount)
+    {
+      if (!distalEvaluated)
+      {
+        std::string why;
+        if (!EvaluateBodyMap(view, fallbacks, metresPerUnit, up, distalPose, why))
+        {
+          useFallback(why);
+          continue;
+        }
+        distalEvaluated = true;
+      }
+      std::vector<Eigen::Vector3d> points;
+      vtkIdType f = 0;
+      for (std::size_t i = 0; i < a.size(); ++i, f += stride)
+      {
+        const double* q = distalPose.Position(f, static_cast<Role>(ps.DistalRole));
+        const Eigen::Vector3d p(q[0], q[1], q[2]);
+        points.push_back(a[i].Valid && p.allFinite()
+            ? Eigen::Vector3d(a[i].R.transpose() * (p - a[i].T))
+            : Eigen::Vector3d::Constant(NaN));
+      }
+      fitted = FitSphere(points, fit);
+      method = "sphere fit";
+      distalName = RoleName(static_cast<Role>(ps.DistalRole));
+    }
+    const std::string where = method + " of " + distalName + " in " +
+      names::JoinNames(ps.Names) + " over " + std::to_string(fit.Frames) + " frames";
+    if (!fitted)
+    {
+      useFallback(method + " found no centre (" + std::to_string(fit.Frames) +
+        " frames with both segments)");
+      continue;
+    }
+    const std::string figures = "range " + Fixed1(fit.Range) + " deg, rms " + Fixed1(fit.Rms) +
+      " = " + Fixed1(100.0 * fit.Rms / std::max(fit.Radius, 1e-12)) + "% of radius " +
+      Fixed1(fit.Radius) + (fit.Hinge ? ", a hinge: on the axis nearest the segments" : "");
+    if (fit.Range < map.Functional.MinimumRange)
+    {
+      useFallback(where + ": " + figures + "; the joint moves less than " +
+        Fixed1(map.Functional.MinimumRange) + " deg");
+      continue;
+    }
+    if (!(fit.Rms <= map.Functional.MaximumRelativeRms * fit.Radius))
+    {
+      useFallback(where + ": " + figures + "; the residual is above " +
+        Fixed1(100.0 * map.Functional.MaximumRelativeRms) + "% of the radius");
+      continue;
+    }
+    PositionSource fixed;
+    fixed.Type = PositionSource::Fixed;
+    fixed.Names = ps.Names;
+    fixed.Reference = proxRef;
+    fixed.Offset = fit.Proximal;
+    ps = fixed;
+    map.Notes[ri] = "functional centre: " + where + " (" + figures + "); else " + fallbackNote;
+  }
+  // A frame built on a role that is now missing is missing too.
+  for (int k = 0; k < FrameRoleCount; ++k)
+  {
+    FrameSource& fs = map.Frames[k];
+    if (fs.Type != FrameSource::Points)
+    {
+      continue;
+    }
+    std::string broken;
+    for (const auto* axis : { &fs.Primary, &fs.Secondary })
+    {
+      for (const auto* list : { &axis->From, &axis->To })
+      {
+        for (const auto& n : *list)
+        {
+          Role r;
+          if (broken.empty() && IsRoleReference(n) && RoleFromName(n.substr(1), r) &&
+            !map.HasRole(r))
+          {
+            broken = std::string("missing (built on ") + n.substr(1) + ", which is missing: " +
+              map.Notes[RoleIndex(r)] + ")";
+          }
+        }
+      }
+    }
+    if (!broken.empty())
+    {
+      fs = FrameSource();
+      map.FrameNotes[k] = broken;
     }
   }
   return true;

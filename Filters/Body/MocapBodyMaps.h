@@ -38,6 +38,10 @@ int MarkerSetVote(const std::string& name, const std::vector<std::string>& names
 bool MakeMarkerSetMap(const std::string& name, const std::vector<std::string>& names,
   const MarkerSetSettings& settings, BodyMap& map);
 
+/// "clusters": segment marker clusters named <side><segment><n> (RTH1, RSK2, PV3, ...), joint
+/// centres from the motion (SCoRE between adjacent clusters).
+bool MakeClusterMap(const std::vector<std::string>& names, BodyMap& map);
+
 /// A levelled frame: x from `right` to `left` (exact), y the take's up, z = x cross y.
 FrameSource LevelFrame(const std::vector<std::string>& right, const std::vector<std::string>& left);
 

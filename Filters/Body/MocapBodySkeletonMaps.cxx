@@ -193,6 +193,39 @@ bool MakeSensorRigMap(const std::vector<std::string>& names, bool hasOrientation
     map.Notes[RoleIndex(Role::LeftShoulder)] = map.Notes[RoleIndex(Role::RightShoulder)] =
       "missing (derived from the back sensor, which the take lacks)";
   }
+  // Shoulders and hips from the motion where it allows (Documentation/BodyModel.md): the elbow
+  // (knee) centre's path in the back (waist) sensor's frame lies on a sphere about the shoulder
+  // (hip); the offsets above are the fallback. Only when the rig's elbow (knee) offset moves
+  // the sensor to the joint centre: a surface sensor below the elbow or knee is carried round
+  // by that joint's own flexion, and its path is no sphere about the shoulder or hip.
+  for (const auto& joint : { std::make_pair(Role::LeftShoulder, Role::LeftElbow),
+         std::make_pair(Role::RightShoulder, Role::RightElbow),
+         std::make_pair(Role::LeftHip, Role::LeftKnee),
+         std::make_pair(Role::RightHip, Role::RightKnee) })
+  {
+    PositionSource& p = map.Positions[RoleIndex(joint.first)];
+    const bool elbow = joint.second == Role::LeftElbow || joint.second == Role::RightElbow;
+    if (p.Type == PositionSource::None)
+    {
+      continue;
+    }
+    if ((elbow ? rig.Elbow : rig.Knee).isZero())
+    {
+      map.Notes[RoleIndex(joint.first)] += std::string(" (no functional centre: the ") +
+        (elbow ? "elbow" : "knee") + " offset is zero, so the sensor is not at the joint)";
+      continue;
+    }
+    PositionSource functional;
+    functional.Type = PositionSource::Functional;
+    functional.Names = p.Names;
+    functional.DistalRole = RoleIndex(joint.second);
+    functional.Fallback.push_back(p);
+    map.FallbackNotes[RoleIndex(joint.first)] = map.Notes[RoleIndex(joint.first)];
+    map.Notes[RoleIndex(joint.first)] = "functional centre (sphere fit of the " +
+      std::string(RoleName(joint.second)) + " in the " + p.Names.front() + " sensor's frame), " +
+      "else " + map.Notes[RoleIndex(joint.first)];
+    p = functional;
+  }
   const struct
   {
     Role LeftRole;

@@ -110,7 +110,8 @@ int vtkMocapBodyJoints::RequestTake(vtkPolyData* take, const mocap::TakeView& vi
     map.Up.isZero() ? UpVector(vtkMocapTake::GetUpAxis(take)) : Eigen::Vector3d(map.Up);
   mocap::body::BodyMap resolved = map;
   Eigen::Vector3d inferred;
-  if (!ResolveRestPoseAlignments(view, resolved, up, error))
+  if (!ResolveRestPoseAlignments(view, resolved, up, error,
+        MetresPerUnit(vtkMocapTake::GetUnits(take))))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -123,7 +124,8 @@ int vtkMocapBodyJoints::RequestTake(vtkPolyData* take, const mocap::TakeView& vi
                                             << inferred.z() << ") as up");
     up = inferred;
     resolved = map;
-    if (!ResolveRestPoseAlignments(view, resolved, up, error))
+    if (!ResolveRestPoseAlignments(view, resolved, up, error,
+        MetresPerUnit(vtkMocapTake::GetUnits(take))))
     {
       vtkErrorMacro(<< error);
       return 0;

@@ -29,6 +29,10 @@ vtkMocapBodyMap::vtkMocapBodyMap()
     this->HipRegression[i] = markers.HipRegression[i];
   }
   this->ShoulderMarkerOffset = markers.ShoulderOffset;
+  const mocap::body::FunctionalSettings functional;
+  this->FunctionalCentres = functional.Enabled;
+  this->FunctionalMinimumRange = functional.MinimumRange;
+  this->FunctionalMaximumRelativeRms = functional.MaximumRelativeRms;
 }
 
 vtkMocapBodyMap::~vtkMocapBodyMap()
@@ -52,6 +56,9 @@ void vtkMocapBodyMap::PrintSelf(ostream& os, vtkIndent indent)
   v("FootOffset", this->FootOffset);
   os << indent << "ShoulderMarkerOffset: " << this->ShoulderMarkerOffset << "\n";
   v("HipRegression", this->HipRegression);
+  os << indent << "FunctionalCentres: " << (this->FunctionalCentres ? "on" : "off") << "\n";
+  os << indent << "FunctionalMinimumRange: " << this->FunctionalMinimumRange << "\n";
+  os << indent << "FunctionalMaximumRelativeRms: " << this->FunctionalMaximumRelativeRms << "\n";
 }
 
 bool vtkMocapBodyMap::ReadJSONFile(const char* path)
@@ -137,6 +144,12 @@ bool vtkMocapBodyMap::Resolve(const mocap::TakeView& view,
   MarkerSetSettings markers;
   markers.ShoulderOffset = this->ShoulderMarkerOffset;
   markers.HipRegression = Eigen::Vector3d(this->HipRegression);
+  auto done = [&](bool ok) {
+    map.Functional.Enabled = this->FunctionalCentres;
+    map.Functional.MinimumRange = this->FunctionalMinimumRange;
+    map.Functional.MaximumRelativeRms = this->FunctionalMaximumRelativeRms;
+    return ok;
+  };
 
   if (!this->JSONText.empty())
   {
@@ -150,12 +163,13 @@ bool vtkMocapBodyMap::Resolve(const mocap::TakeView& view,
       error = "body map " + this->JSONSource + " does not map any of " + JoinRoleNames(required);
       return false;
     }
-    return true;
+    return done(true);
   }
   const std::string builtin = this->BuiltinName ? this->BuiltinName : "auto";
   if (builtin == "auto" || builtin.empty())
   {
-    return ChooseBuiltinMap(names, view.HasOrientation(), required, rig, markers, map, error);
+    return done(
+      ChooseBuiltinMap(names, view.HasOrientation(), required, rig, markers, map, error));
   }
   std::string why;
   if (!MakeBuiltinMap(builtin, names, view.HasOrientation(), rig, markers, map, why) &&
@@ -170,7 +184,7 @@ bool vtkMocapBodyMap::Resolve(const mocap::TakeView& view,
       JoinRoleNames(required) + (why.empty() ? "" : " (" + why + ")");
     return false;
   }
-  return true;
+  return done(true);
 }
 
 std::string vtkMocapBodyMap::Describe(vtkPolyData* take)
@@ -183,9 +197,19 @@ std::string vtkMocapBodyMap::Describe(vtkPolyData* take)
   }
   BodyMap map;
   std::string error;
-  if (!this->Resolve(take, all, map, error))
+  mocap::TakeView view;
+  if (!view.Bind(take, error) || !this->Resolve(view, all, map, error))
   {
     return error + "\n";
+  }
+  // Fit the functional joint centres on this take, so that the description says what was used.
+  const Eigen::Vector3d up =
+    map.Up.isZero() ? UpVector(vtkMocapTake::GetUpAxis(take)) : Eigen::Vector3d(map.Up);
+  BodyMap resolved = map;
+  if (ResolveFunctionalCentres(
+        view, resolved, up, MetresPerUnit(vtkMocapTake::GetUnits(take)), error))
+  {
+    map = resolved;
   }
   return ExplainBodyMap(map);
 }

@@ -13,7 +13,8 @@
  * - BuiltinName (default "auto"): "auto" picks the built-in map that gives the most roles from
  *   the take's joint names (sensor-rig, the BVH dialects mixamo, cmu, biovision, mocapbank, and
  *   the marker sets plug-in-gait, helen-hayes, cleveland, cast, codamotion, bts, qualisys-isb,
- *   opensim-gait2354, opensim-rajagopal, opensim-hamner, motek-hbm, visual3d: see
+ *   opensim-gait2354, opensim-rajagopal, opensim-hamner, motek-hbm, visual3d, and segment
+ *   clusters (clusters): see
  *   Documentation/BodyModel.md); or one of those names.
  * - A user map: ReadJSONFile(path) or SetJSON(text) (the format is in MotionIndex.md); it wins
  *   over BuiltinName. ClearJSON() forgets it.
@@ -25,6 +26,11 @@
  *   the thorax y axis), HipRegression (0.36, -0.30, -0.22): Bell, Brand & Pedersen (1989), the
  *   hip joint centre from mid-ASIS in fractions of the inter-ASIS distance (lateral, up,
  *   forward).
+ * - Functional joint centres (Documentation/BodyModel.md): FunctionalCentres (on), used where a
+ *   map offers them (the sensor rig's shoulders and hips by a sphere fit of the elbow / knee in
+ *   the back / waist sensor's frame, the "clusters" map's every joint by SCoRE) when the joint
+ *   moves at least FunctionalMinimumRange (20 deg) and the fit's RMS residual is at most
+ *   FunctionalMaximumRelativeRms (0.1) of its radius; else the map's fallback (the offsets).
  */
 #ifndef vtkMocapBodyMap_h
 #define vtkMocapBodyMap_h
@@ -93,6 +99,19 @@ public:
   vtkGetVector3Macro(HipRegression, double);
   ///@}
 
+  ///@{
+  /// Functional joint centres (see the class description): on or off (default on), the least
+  /// range of motion in degrees (default 20) and the largest RMS residual as a fraction of the
+  /// fit's radius (default 0.1) a fit must have to be used.
+  vtkSetMacro(FunctionalCentres, bool);
+  vtkGetMacro(FunctionalCentres, bool);
+  vtkBooleanMacro(FunctionalCentres, bool);
+  vtkSetMacro(FunctionalMinimumRange, double);
+  vtkGetMacro(FunctionalMinimumRange, double);
+  vtkSetMacro(FunctionalMaximumRelativeRms, double);
+  vtkGetMacro(FunctionalMaximumRelativeRms, double);
+  ///@}
+
   /**
    * Describe the map chosen for `take` (mocap::body::ExplainBodyMap): its name, then one line
    * per role, where it comes from or why it is missing; or the reason no map fits.
@@ -131,6 +150,9 @@ protected:
   double FootOffset[3];
   double ShoulderMarkerOffset;
   double HipRegression[3];
+  bool FunctionalCentres;
+  double FunctionalMinimumRange;
+  double FunctionalMaximumRelativeRms;
 
 private:
   vtkMocapBodyMap(const vtkMocapBodyMap&) = delete;

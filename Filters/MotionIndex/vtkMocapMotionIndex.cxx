@@ -85,7 +85,7 @@ bool vtkMocapMotionIndex::ResolveUp(const mocap::TakeView& view, vtkPolyData* ta
   up = map.Up.isZero() ? mocap::body::UpVector(vtkMocapTake::GetUpAxis(take))
                        : Eigen::Vector3d(map.Up.normalized());
   mocap::body::BodyMap resolved = map;
-  if (!mocap::body::ResolveRestPoseAlignments(view, resolved, up, error))
+  if (!mocap::body::ResolveRestPoseAlignments(view, resolved, up, error, metresPerUnit))
   {
     return false;
   }
@@ -100,7 +100,7 @@ bool vtkMocapMotionIndex::ResolveUp(const mocap::TakeView& view, vtkPolyData* ta
     }
     up = inferred;
     resolved = map;
-    if (!mocap::body::ResolveRestPoseAlignments(view, resolved, up, error))
+    if (!mocap::body::ResolveRestPoseAlignments(view, resolved, up, error, metresPerUnit))
     {
       return false;
     }

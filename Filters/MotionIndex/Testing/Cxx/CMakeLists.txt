@@ -31,3 +31,10 @@ if (TARGET MocapVTK::IOSensorTable)
   target_link_libraries(TestMocapMotionIndexOrientationOnly PRIVATE MocapVTK::IOSensorTable)
   target_compile_definitions(TestMocapMotionIndexOrientationOnly PRIVATE MOCAP_HAVE_STO_READER)
 endif ()
+if (TARGET MocapVTK::IOBVH AND TARGET MocapVTK::IOSensorTable AND TARGET MocapVTK::IOC3D)
+  mocap_add_gtest(TestMocapBodyFunctional
+    SOURCES TestMocapBodyFunctional.cxx
+    LINK MocapVTK::FiltersMotionIndex MocapVTK::FiltersBody MocapVTK::IOBVH
+      MocapVTK::IOSensorTable MocapVTK::IOC3D MocapSensorExample MocapVTK::CommonCore
+    LABELS data)
+endif ()
