@@ -190,6 +190,24 @@ const std::vector<SetCase>& Cases()
         { LANKM, "LMM" }, { RANKL, "RLM" }, { RANKM, "RMM" }, { LHEE, "LHEE" },
         { RHEE, "RHEE" } },
       AllRows },
+    { "motek-hbm", // the HBM list as keenon/nimblephysics data/osim/MarkersCheatSheet.md has it
+      { { LASIS, "LASIS" }, { RASIS, "RASIS" }, { LPSIS, "LPSIS" }, { RPSIS, "RPSIS" },
+        { LGT, "LGTRO" }, { RGT, "RGTRO" }, { C7, "C7" }, { T10, "T10" }, { STRN, "XYPH" },
+        { LSHO, "LSHO" }, { RSHO, "RSHO" }, { LELBL, "LLEE" }, { LELBM, "LMEE" },
+        { RELBL, "RLEE" }, { RELBM, "RMEE" }, { LWRR, "LLW" }, { LWRU, "LMW" },
+        { RWRR, "RLW" }, { RWRU, "RMW" }, { LKNEL, "LLEK" }, { RKNEL, "RLEK" },
+        { LANKL, "LLM" }, { RANKL, "RLM" }, { LHEE, "LHEE" }, { RHEE, "RHEE" },
+        { HEAD, "THEAD" } },
+      AllRows },
+    { "qualisys-isb", // ISB names without separators (koonyook/rris40 markers.md, RRIS40)
+      { { LASIS, "LASIS" }, { RASIS, "RASIS" }, { LPSIS, "LPSIS" }, { RPSIS, "RPSIS" },
+        { CLAV, "STER" }, { STRN, "XPRO" }, { C7, "C7" }, { T10, "T10" }, { LSHO, "LACR" },
+        { RSHO, "RACR" }, { LELBL, "LHLE" }, { LELBM, "LHME" }, { RELBL, "RHLE" },
+        { RELBM, "RHME" }, { LWRR, "LRSP" }, { LWRU, "LUSP" }, { RWRR, "RRSP" },
+        { RWRU, "RUSP" }, { LKNEL, "LFLE" }, { LKNEM, "LFME" }, { RKNEL, "RFLE" },
+        { RKNEM, "RFME" }, { LANKL, "LFAL" }, { LANKM, "LTAM" }, { RANKL, "RFAL" },
+        { RANKM, "RTAM" }, { LHEE, "LFCC" }, { RHEE, "RFCC" }, { HEAD, "RTEMP" } },
+      AllRows },
     { "visual3d",
       { { LASIS, "LASIS" }, { RASIS, "RASIS" }, { LPSIS, "LPSIS" }, { RPSIS, "RPSIS" },
         { LGT, "LGTR" }, { RGT, "RGTR" }, { LKNEL, "LLKN" }, { LKNEM, "LMKN" },
@@ -278,6 +296,14 @@ std::map<std::string, double> Expected(const SetCase& c)
   {
     ty = (mid(C7, CLAV) - mid(T10, STRN)).normalized();
     V tz = mid(CLAV, STRN) - mid(C7, T10);
+    tz = (tz - tz.dot(ty) * ty).normalized();
+    tx = ty.cross(tz);
+  }
+  else if (has[C7] && has[T10] && (has[CLAV] != has[STRN]))
+  {
+    // Up the spine, forward to the one anterior marker.
+    ty = (p[C7] - p[T10]).normalized();
+    V tz = p[has[CLAV] ? CLAV : STRN] - mid(C7, T10);
     tz = (tz - tz.dot(ty) * ty).normalized();
     tx = ty.cross(tz);
   }
