@@ -1,7 +1,6 @@
 // mocap-index IN OUT.png: the motion index of a take as a colour strip (Kihira & Saitoh), or
 // its first or second derivative, and optionally the angle table as CSV.
 #include "MocapApplication.h"
-#include "MocapAtomicFile.h"
 #include "MocapIndexView.h"
 #include "MocapOutputs.h"
 #include "MocapTakeIO.h"
@@ -10,95 +9,94 @@
 #include "vtkMocapIndexStrip.h"
 #include "vtkMocapKeyFrames.h"
 #include "vtkMocapMotionIndex.h"
-#include "vtkMocapTake.h"
 
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
+#include "vtkExecutive.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <iostream>
 
 namespace
 {
-void WriteCSV(vtkImageData* index, vtkImageData* values, const std::string& valueName,
-  const std::string& path)
+// The values of `result` (the index, or a derivative of it) as a table: Frame, Time, one column
+// per row, and the take's events (C3D foot strikes, ...) at their nearest frames in a last
+// column when it has any. Written by the programs' one CSV writer (mocap::app::WriteTableCSV).
+vtkSmartPointer<vtkTable> ValueTable(vtkImageData* result)
 {
-  int dims[3];
-  index->GetDimensions(dims);
-  auto* names =
-    vtkStringArray::SafeDownCast(index->GetFieldData()->GetAbstractArray("RowNames"));
-  auto* array = vtkDoubleArray::SafeDownCast(values->GetPointData()->GetArray(valueName.c_str()));
-  if (!names || !array)
-  {
-    throw mocap::app::InputError("no " + valueName + " values to write");
-  }
-  double spacing[3], origin[3];
-  index->GetSpacing(spacing);
-  index->GetOrigin(origin);
-  std::string error;
-  // The take's events (C3D foot strikes, ...) at their nearest frames, in a last column.
   mocap::index::IndexView view;
-  std::vector<std::string> events(static_cast<std::size_t>(dims[0]));
-  if (view.Bind(index, error))
+  std::string error;
+  if (!view.Bind(result, error))
   {
-    for (const auto& e : view.Events())
-    {
-      std::string& cell = events[static_cast<std::size_t>(e.Frame)];
-      cell += (cell.empty() ? "" : ";") +
-        (e.Context.empty() || e.Context == "General" ? "" : e.Context + " ") + e.Label;
-    }
+    throw mocap::app::InputError(error);
   }
-  error.clear();
-  const bool withEvents =
-    std::any_of(events.begin(), events.end(), [](const std::string& e) { return !e.empty(); });
-  const bool ok = mocap::WriteStreamAtomically(
-    path,
-    [&](std::ostream& out, std::string&) {
-      out << "Frame,Time";
-      for (int r = 0; r < dims[1]; ++r)
-      {
-        out << "," << names->GetValue(r);
-      }
-      out << (withEvents ? ",Events" : "") << "\n";
-      char buffer[64];
-      for (int f = 0; f < dims[0]; ++f)
-      {
-        std::snprintf(buffer, sizeof(buffer), "%.17g", origin[0] + f * spacing[0]);
-        out << f << "," << buffer;
-        for (int r = 0; r < dims[1]; ++r)
-        {
-          const double v = array->GetValue(static_cast<vtkIdType>(r) * dims[0] + f);
-          std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-          out << "," << (v == v ? buffer : "nan");
-        }
-        if (withEvents)
-        {
-          // Labels are plain words; quoted (RFC 4180) should one hold a comma or a quote.
-          const std::string& e = events[static_cast<std::size_t>(f)];
-          std::string quoted;
-          for (char c : e)
-          {
-            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-          }
-          out << "," << (e.find_first_of(",\"\n") == std::string::npos ? e : "\"" + quoted + "\"");
-        }
-        out << "\n";
-      }
-      return true;
-    },
-    error);
-  if (!ok)
+  const vtkIdType frames = view.Frames();
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkIdTypeArray> frame;
+  vtkNew<vtkDoubleArray> time;
+  frame->SetName("Frame");
+  time->SetName("Time");
+  frame->SetNumberOfValues(frames);
+  time->SetNumberOfValues(frames);
+  for (vtkIdType f = 0; f < frames; ++f)
   {
-    throw mocap::app::InputError(path + ": " + error);
+    frame->SetValue(f, f);
+    time->SetValue(f, view.FrameTime(f));
+  }
+  table->AddColumn(frame);
+  table->AddColumn(time);
+  for (int r = 0; r < view.Rows(); ++r)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(view.RowNames()[static_cast<std::size_t>(r)].c_str());
+    column->SetNumberOfValues(frames);
+    std::copy_n(view.Values() + view.Index(0, r), frames, column->GetPointer(0));
+    table->AddColumn(column);
+  }
+  const auto events = view.Events();
+  if (!events.empty())
+  {
+    vtkNew<vtkStringArray> column;
+    column->SetName("Events");
+    column->SetNumberOfValues(frames);
+    for (const auto& e : events)
+    {
+      // "Left Foot Strike"; the context alone where the label is empty (Walk1.c3d: "LHS")
+      const std::string context = e.Context == "General" ? std::string() : e.Context;
+      const std::string text =
+        context + (context.empty() || e.Label.empty() ? "" : " ") + e.Label;
+      std::string cell = column->GetValue(e.Frame);
+      cell += (cell.empty() || text.empty() ? "" : ";") + text;
+      column->SetValue(e.Frame, cell);
+    }
+    table->AddColumn(column);
+  }
+  return table;
+}
+
+// Run the pipeline that ends at `last`; on failure InputError "<input>: <the filter's message>"
+// (with a pointer to --body-map when no built-in body map fits and `hint`).
+void Run(vtkAlgorithm* last, const std::string& input, bool hint = false)
+{
+  mocap::app::ClearVTKError();
+  if (!last->GetExecutive()->Update())
+  {
+    std::string why = mocap::app::LastVTKError();
+    if (why.empty())
+    {
+      why = last->GetClassName() + std::string(" failed");
+    }
+    else if (hint && why.rfind("no body map matches", 0) == 0)
+    {
+      why += "; give one with --body-map FILE";
+    }
+    throw mocap::app::InputError(input + ": " + why);
   }
 }
 } // namespace
@@ -185,19 +183,7 @@ int main(int argc, char** argv)
         return;
       }
     }
-    mocap::app::ClearVTKError();
-    index->Update();
-    if (index->GetOutput()->GetNumberOfPoints() == 0)
-    {
-      std::string why = mocap::app::LastVTKError();
-      if (why.rfind("no body map matches", 0) == 0 && bodyMap.empty())
-      {
-        why += "; give one with --body-map FILE";
-      }
-      throw mocap::app::InputError(input + ": " + why);
-    }
-    vtkSmartPointer<vtkImageData> result = index->GetOutput();
-    std::string valueName = "Angle";
+    // One pipeline: index -> derivative(s) -> strip; key frames beside it from the index.
     vtkNew<vtkMocapIndexDerivative> first, second;
     for (vtkMocapIndexDerivative* d : { first.Get(), second.Get() })
     {
@@ -207,61 +193,38 @@ int main(int argc, char** argv)
       d->SetAccelerationScale(accelerationScale);
       d->SetSmoothingWindow(window);
     }
-    if (derivative >= 1)
-    {
-      first->SetInputData(result);
-      first->Update();
-      result = first->GetOutput();
-    }
-    if (derivative == 2)
-    {
-      second->SetInputData(result);
-      second->Update();
-      result = second->GetOutput();
-    }
-    if (result->GetNumberOfPoints() == 0)
-    {
-      throw mocap::app::InputError(input + ": " + mocap::app::LastVTKError());
-    }
-    valueName = vtkMocapTake::GetFieldString(result->GetFieldData(), "ValueArray");
-
+    first->SetInputConnection(index->GetOutputPort());
+    second->SetInputConnection(first->GetOutputPort());
+    vtkAlgorithm* values = derivative == 0
+      ? static_cast<vtkAlgorithm*>(index)
+      : (derivative == 1 ? static_cast<vtkAlgorithm*>(first) : second);
     vtkNew<vtkMocapIndexStrip> strip;
-    strip->SetInputData(result);
+    strip->SetInputConnection(values->GetOutputPort());
     strip->SetRowHeight(rowHeight);
     strip->SetTargetWidth(width);
-    strip->Update();
+    Run(index, input, bodyMap.empty());
+    Run(strip, input);
+
     std::string writeError;
     if (!mocap::app::WritePNG(strip->GetOutput(), output, writeError))
     {
       throw mocap::app::InputError(writeError);
     }
-    if (!csv.empty())
+    if (!csv.empty() &&
+      !mocap::app::WriteTableCSV(
+        ValueTable(vtkImageData::SafeDownCast(values->GetOutputDataObject(0))), csv, writeError))
     {
-      WriteCSV(index->GetOutput(), result, valueName, csv);
+      throw mocap::app::InputError(writeError);
     }
     if (!keyFrames.empty())
     {
       vtkNew<vtkMocapKeyFrames> keys;
-      keys->SetInputData(index->GetOutput());
+      keys->SetInputConnection(index->GetOutputPort());
       keys->SetSmoothingWindow(window);
-      keys->Update();
-      vtkTable* table = keys->GetOutput();
-      const bool written = mocap::WriteStreamAtomically(
-        keyFrames,
-        [table](std::ostream& out, std::string&) {
-          out << "Frame,Time,Score\n";
-          for (vtkIdType i = 0; i < table->GetNumberOfRows(); ++i)
-          {
-            out << table->GetValueByName(i, "Frame").ToString() << ","
-                << table->GetValueByName(i, "Time").ToString() << ","
-                << table->GetValueByName(i, "Score").ToString() << "\n";
-          }
-          return true;
-        },
-        writeError);
-      if (!written)
+      Run(keys, input);
+      if (!mocap::app::WriteTableCSV(keys->GetOutput(), keyFrames, writeError))
       {
-        throw mocap::app::InputError(keyFrames + ": " + writeError);
+        throw mocap::app::InputError(writeError);
       }
     }
   });

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <set>
 
 namespace mocap
 {
@@ -300,6 +302,32 @@ NumberKind ParseNumber(const char* text, std::size_t size, double& value, NaNSpe
   }
   value = v;
   return NumberKind::Value;
+}
+
+std::vector<std::string> UniqueNames(std::vector<std::string> labels)
+{
+  // One pass with a next-suffix counter per label: 65535 equal labels (a hostile ANALOG:USED)
+  // cost n log n, not n squared.
+  std::set<std::string> taken(labels.begin(), labels.end());
+  std::set<std::string> used;
+  std::map<std::string, int> nextSuffix;
+  for (auto& label : labels)
+  {
+    if (used.insert(label).second)
+    {
+      continue;
+    }
+    int& k = nextSuffix.emplace(label, 2).first->second;
+    std::string candidate = label + "_" + std::to_string(k);
+    while (taken.count(candidate) || used.count(candidate))
+    {
+      candidate = label + "_" + std::to_string(++k);
+    }
+    ++k;
+    label = candidate;
+    used.insert(label);
+  }
+  return labels;
 }
 } // namespace text
 } // namespace mocap

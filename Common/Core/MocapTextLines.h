@@ -161,6 +161,13 @@ enum class NaNSpellings
  */
 MOCAPVTKCOMMONCORE_EXPORT NumberKind ParseNumber(const char* text, std::size_t size,
   double& value, NaNSpellings spellings = NaNSpellings::C);
+
+/**
+ * `names` with repeats made unique, first come first kept: the second "RKNE" becomes "RKNE_2"
+ * (the next free suffix, never a name already in the list). For labels that must name one
+ * thing each: the columns of a vtkTable, the columns of a CSV that is read back.
+ */
+MOCAPVTKCOMMONCORE_EXPORT std::vector<std::string> UniqueNames(std::vector<std::string> names);
 } // namespace text
 } // namespace mocap
 

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
-#include <set>
 #include <sstream>
 
 namespace mocap
@@ -1091,32 +1089,6 @@ std::size_t Decode(const Reader& rd, const Layout& layout, const std::uint8_t* b
   return nonFinite;
 }
 } // namespace
-
-std::vector<std::string> UniqueLabels(std::vector<std::string> labels)
-{
-  // One pass with a next-suffix counter per label: 65535 equal labels (a hostile ANALOG:USED)
-  // cost n log n, not n squared.
-  std::set<std::string> taken(labels.begin(), labels.end());
-  std::set<std::string> used;
-  std::map<std::string, int> nextSuffix;
-  for (auto& label : labels)
-  {
-    if (used.insert(label).second)
-    {
-      continue;
-    }
-    int& k = nextSuffix.emplace(label, 2).first->second;
-    std::string candidate = label + "_" + std::to_string(k);
-    while (taken.count(candidate) || used.count(candidate))
-    {
-      candidate = label + "_" + std::to_string(++k);
-    }
-    ++k;
-    label = candidate;
-    used.insert(label);
-  }
-  return labels;
-}
 
 std::vector<std::string> PointLabels(const File& file, std::size_t count,
                                      std::vector<std::string>& warnings)

@@ -178,9 +178,6 @@ MOCAPVTKIOC3D_EXPORT std::vector<std::string> PointLabels(const File& file, std:
 MOCAPVTKIOC3D_EXPORT std::vector<std::string> AnalogLabels(const File& file, std::size_t count,
                                                            std::vector<std::string>& warnings);
 
-/// `labels` with repeats made unique: the second "RGLU" becomes "RGLU_2" (a vtkTable cannot
-/// hold two columns of one name).
-MOCAPVTKIOC3D_EXPORT std::vector<std::string> UniqueLabels(std::vector<std::string> labels);
 
 /// Where the decoder writes: frame-major points (F*P*3), residuals (F*P, -1 for missing),
 /// valid flags (F*P: 0 missing, 1 present) and one array per analog channel (F*S samples,

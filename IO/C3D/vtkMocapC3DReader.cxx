@@ -3,6 +3,7 @@
 #include "MocapC3DFieldData.h"
 #include "MocapC3DFile.h"
 #include "MocapTakeArrays.h"
+#include "MocapTextLines.h"
 #include "vtkMocapTake.h"
 
 #include "vtkDoubleArray.h"
@@ -203,7 +204,7 @@ bool vtkMocapC3DReader::ReadData(
   // Unique among themselves and against the table's Time column.
   std::vector<std::string> analogLabels = mocap::c3d::AnalogLabels(model, C, warnings);
   analogLabels.insert(analogLabels.begin(), "Time");
-  analogLabels = mocap::c3d::UniqueLabels(analogLabels);
+  analogLabels = mocap::text::UniqueNames(analogLabels);
   analogLabels.erase(analogLabels.begin());
 
   // Allocate the take's arrays once; the decoder writes straight into them.
@@ -362,7 +363,7 @@ bool vtkMocapC3DReader::ReadData(
     table->AddColumn(time);
     // Added without a name, then named: vtkFieldData::AddArray looks for an array of the same
     // name first, which made 65535 channels (a hostile ANALOG:USED) quadratic. The labels are
-    // unique already (UniqueLabels).
+    // unique already (mocap::text::UniqueNames).
     for (std::size_t c = 0; c < C; ++c)
     {
       table->AddColumn(columns[c]);

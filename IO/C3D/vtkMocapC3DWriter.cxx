@@ -5,6 +5,7 @@
 #include "MocapC3DFile.h"
 #include "MocapTakeArrays.h"
 #include "MocapTakeView.h"
+#include "MocapTextLines.h"
 #include "vtkMocapTake.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -75,7 +76,7 @@ void SetStringList(File& file, const char* group, const char* name,
     current.resize(values.size());
     if (unique)
     {
-      current = mocap::c3d::UniqueLabels(current);
+      current = mocap::text::UniqueNames(current);
     }
     if (current == values)
     {

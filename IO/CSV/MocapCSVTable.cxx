@@ -2,6 +2,7 @@
 
 #include "MocapTakeArrays.h"
 #include "MocapTakeView.h"
+#include "MocapTextLines.h"
 
 #include <charconv>
 #include <cmath>
@@ -34,7 +35,6 @@ void AppendField(std::string& line, double v)
 }
 } // namespace
 
-const std::vector<std::string> NoNames;
 
 std::string Number(double value)
 {
@@ -81,16 +81,19 @@ bool WriteTable(const TakeView& take, const TableHeader& header, std::ostream& o
     line += "Orientation,quaternion\n";
   }
   line += "frame,time";
-  for (const std::string& name : header.Positions ? take.JointNames() : NoNames)
+  // A C3D may label two markers alike (Walk1.c3d has two RKNE); the reader refuses a column
+  // name twice, so the second is written RKNE_2 (Documentation/CSV.md).
+  const std::vector<std::string> names = text::UniqueNames(take.JointNames());
+  for (std::size_t j = 0; header.Positions && j < names.size(); ++j)
   {
     for (const char* axis : { ".x", ".y", ".z" })
     {
-      line += "," + Field(name + axis);
+      line += "," + Field(names[j] + axis);
     }
   }
   if (take.HasOrientation())
   {
-    for (const std::string& name : take.JointNames())
+    for (const std::string& name : names)
     {
       for (const char* part : { ".qw", ".qx", ".qy", ".qz" })
       {

@@ -2,7 +2,8 @@
 // vtkMocapSensorTableReader; Documentation/CSV.md): header lines (format, frame rate, units,
 // up axis, orientation convention), then the column row frame, time, <name>.x, .y, .z for every
 // joint in order, then (where the take has orientations) <name>.qw, .qx, .qy, .qz; one row per
-// frame. A missing sample is written as empty fields. Numbers are the shortest text that reads
+// frame. A name that repeats an earlier joint's is written with a suffix (the second RKNE as
+// RKNE_2, mocap::text::UniqueNames), so that the table reads back. A missing sample is written as empty fields. Numbers are the shortest text that reads
 // back to the same double (std::to_chars).
 #ifndef MocapCSVTable_h
 #define MocapCSVTable_h

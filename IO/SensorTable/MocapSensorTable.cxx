@@ -93,6 +93,27 @@ int ComponentOf(std::string_view suffix)
   return -1;
 }
 
+// The unit quaternion of `v` (w, x, y, z) into `q`; false (and `problem`) for one of no length.
+// A quaternion within 1e-12 of unit length is kept as written, not divided by its norm: the
+// last bit would change, and a table written from a take would not read back to the same
+// numbers (CSV to CSV must be byte-identical). `unnormalized` counts those off by over 0.001.
+bool UnitQuaternion(const double* v, double* q, std::size_t& unnormalized, std::string& problem)
+{
+  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+  if (!(norm > 1e-9) || !std::isfinite(norm))
+  {
+    problem = "the quaternion has no length and gives no orientation";
+    return false;
+  }
+  unnormalized += std::abs(norm - 1.0) > 1e-3 ? 1 : 0;
+  const double divisor = std::abs(norm - 1.0) <= 1e-12 ? 1.0 : norm;
+  for (int i = 0; i < 4; ++i)
+  {
+    q[i] = v[i] / divisor;
+  }
+  return true;
+}
+
 // The values of one sample, gathered from its columns; then checked and stored.
 struct SampleStore
 {
@@ -145,20 +166,10 @@ struct SampleStore
       }
       else
       {
-        const double n = std::sqrt(v[QW] * v[QW] + v[QX] * v[QX] + v[QY] * v[QY] + v[QZ] * v[QZ]);
-        if (!(n > 1e-9) || !std::isfinite(n))
+        if (!UnitQuaternion(v + QW, q, this->UnnormalizedSamples, error))
         {
-          error = "the quaternion has no length and gives no orientation";
           return false;
         }
-        if (std::abs(n - 1.0) > 1e-3)
-        {
-          ++this->UnnormalizedSamples;
-        }
-        q[0] = v[QW] / n;
-        q[1] = v[QX] / n;
-        q[2] = v[QY] / n;
-        q[3] = v[QZ] / n;
       }
     }
     if (pos)
@@ -887,19 +898,9 @@ bool StoreStoSample(Table& table, int width, const double* v, bool measured,
   if (width == 4)
   {
     double q[4] = { NaN, NaN, NaN, NaN };
-    if (measured)
+    if (measured && !UnitQuaternion(v, q, unnormalized, problem))
     {
-      const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-      if (!(norm > 1e-9) || !std::isfinite(norm))
-      {
-        problem = "the quaternion has no length and gives no orientation";
-        return false;
-      }
-      unnormalized += std::abs(norm - 1.0) > 1e-3 ? 1 : 0;
-      for (int i = 0; i < 4; ++i)
-      {
-        q[i] = v[i] / norm;
-      }
+      return false;
     }
     table.Orientations.insert(table.Orientations.end(), q, q + 4);
   }

@@ -132,6 +132,60 @@ class Convert(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(json.loads(run("mocap-info", "--json", metres).stdout)["units"], "m")
 
+    def test_csv_to_csv_is_byte_identical_for_bvh_and_sto(self):
+        # A table written from a take reads back to the same numbers: CSV -> CSV gives the same
+        # bytes (the reader used to divide a unit quaternion by its norm and change last bits).
+        sources = bvh_files()
+        sto = os.path.join(CORPUS, "opensim-core/OpenSim/Tests/shared/orientation_quats.sto")
+        if CORPUS and os.path.exists(sto):
+            sources.append(sto)
+        with tempfile.TemporaryDirectory() as folder:
+            first, second = os.path.join(folder, "a.csv"), os.path.join(folder, "b.csv")
+            for source in sources:
+                with self.subTest(source=source):
+                    r = run("mocap-convert", source, first)
+                    self.assertEqual(r.returncode, 0, r.stderr)
+                    r = run("mocap-convert", first, second)
+                    self.assertEqual(r.returncode, 0, r.stderr)
+                    with open(first, "rb") as a, open(second, "rb") as b:
+                        self.assertEqual(a.read(), b.read())
+
+    def test_c3d_with_repeated_marker_labels_reads_back_from_csv(self):
+        # Walk1.c3d and Sample_Jump2.c3d label two markers RKNE: the CSV names the second
+        # RKNE_2 (Documentation/CSV.md) so that the table reads back, with every marker.
+        folder_in = os.path.join(CORPUS, "c3d.org/sample_00/Motion Analysis Corporation")
+        cases = {"Walk1.c3d": (151, 49), "Sample_Jump2.c3d": (264, 51)}
+        if not CORPUS or not os.path.isdir(folder_in):
+            self.skipTest("corpus not available")
+        with tempfile.TemporaryDirectory() as folder:
+            for name, (frames, markers) in cases.items():
+                with self.subTest(name=name):
+                    source = os.path.join(folder_in, name)
+                    table = os.path.join(folder, name + ".csv")
+                    r = run("mocap-convert", source, table)
+                    self.assertEqual(r.returncode, 0, r.stderr)
+                    r = run("mocap-info", "--json", table)
+                    self.assertEqual(r.returncode, 0, r.stderr)
+                    back = json.loads(r.stdout)
+                    self.assertEqual((back["frames"], len(back["joints"])), (frames, markers))
+                    original = [j["name"] for j in
+                                json.loads(run("mocap-info", "--json", source).stdout)["joints"]]
+                    self.assertEqual(original.count("RKNE"), 2)
+                    names = [j["name"] for j in back["joints"]]
+                    self.assertEqual(len(set(names)), markers)
+                    # the first of each label keeps it; a repeat gets the next free _2, _3...
+                    expected, seen = [], set(original)
+                    for i, name in enumerate(original):
+                        if name in original[:i]:
+                            k = 2
+                            while "%s_%d" % (name, k) in seen:
+                                k += 1
+                            name = "%s_%d" % (name, k)
+                            seen.add(name)
+                        expected.append(name)
+                    self.assertEqual(names, expected)
+                    self.assertIn("RKNE_2", names)
+
     def test_refuses_its_input_through_a_link(self):
         with tempfile.TemporaryDirectory() as folder:
             path = os.path.join(folder, "take.csv")
@@ -226,6 +280,28 @@ class Index(unittest.TestCase):
                     "--derivative", "2", "--mode", "physical")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(png_size(png), (500, 9))
+
+    def test_no_output_overwrites_an_input_or_another_output(self):
+        # issue 8 item 4: mocap-index b.bvh b.png --csv b.bvh used to overwrite the take
+        with tempfile.TemporaryDirectory() as folder:
+            bvh, png = os.path.join(folder, "b.bvh"), os.path.join(folder, "b.png")
+            with open(SAMPLE, "rb") as f:
+                take = f.read()
+            with open(bvh, "wb") as f:
+                f.write(take)
+            for extra, message in (
+                    (["--csv", bvh], "is the input file"),
+                    (["--key-frames", bvh], "is the input file"),
+                    (["--csv", png], "is also the output"),
+                    (["--csv", os.path.join(folder, "k.csv"), "--key-frames",
+                      os.path.join(folder, ".", "k.csv")], "is also the output")):
+                with self.subTest(extra=extra):
+                    r = run("mocap-index", bvh, png, *extra)
+                    self.assertEqual(r.returncode, 2, r.stderr)
+                    self.assertIn(message, r.stderr)
+                    with open(bvh, "rb") as f:
+                        self.assertEqual(f.read(), take)
+                    self.assertEqual(sorted(os.listdir(folder)), ["b.bvh"])
 
     def test_a_take_without_the_roles_is_bad_input(self):
         with tempfile.TemporaryDirectory() as folder:

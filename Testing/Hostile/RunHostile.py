@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Every program over every hostile file: mocap-make-hostile OUTDIR, then mocap-info (text and
 --json) and mocap-convert (to .h5 and .csv) on each file it made. Each run must end by itself
-within TIMEOUT seconds, under MEMORY bytes of address space, with exit 0 (the file was fine) or 1
-(a one-line message on stderr naming the file); never a signal, never another status. A few
-files have a specific answer (issue 8), checked below.
+within CPU_SECONDS of CPU time (and TIMEOUT seconds of wall time), under MEMORY bytes of
+address space, with exit 0 (the file was fine) or 1 (a one-line message on stderr naming the
+file); never a signal, never another status. A few files have a specific answer (issue 8),
+checked below.
 
   RunHostile.py MAKE_HOSTILE OUTDIR   (MOCAP_BIN_DIR: the folder of the programs)
 
@@ -14,22 +15,25 @@ import json
 import os
 import resource
 import shutil
+import signal
 import subprocess
 import sys
 import time
 
-TIMEOUT = 30
+# Bounded time is CPU time (RLIMIT_CPU, so a loaded machine does not fail a run that is merely
+# slow to be scheduled); the wall-clock limit catches a run that waits forever (a named pipe).
+CPU_SECONDS = 30
+TIMEOUT = 180
 MEMORY = 3 << 30
 
-# path (relative to OUTDIR) -> why it is still expected to fail (see /work/notes/fuzz-findings.md)
-KNOWN = {
-    "c3d/analog-used-65535.c3d":
-        "issue 8 item 14 (C3D reader quadratic in ANALOG:USED; helper readers): over 30 s",
-}
+# path (relative to OUTDIR) -> why it is still expected to fail. Empty: the last entry (C3D
+# ANALOG:USED 65535, issue 8 item 14) was fixed and removed; add one only with its reason.
+KNOWN = {}
 
 
 def limit():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
+    resource.setrlimit(resource.RLIMIT_CPU, (CPU_SECONDS, CPU_SECONDS + 5))
 
 
 def run(args):
@@ -84,6 +88,8 @@ def main():
             problem = None
             if status == "timeout":
                 problem = "did not end within %d s" % TIMEOUT
+            elif status == -signal.SIGXCPU:
+                problem = "used more than %d s of CPU" % CPU_SECONDS
             elif status < 0:
                 problem = "killed by signal %d" % -status
             elif status not in (0, 1):

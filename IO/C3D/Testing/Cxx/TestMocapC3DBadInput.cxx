@@ -4,6 +4,7 @@
 #include "MocapC3DFile.h"
 #include "MocapTestRead.h"
 #include "MocapTestSupport.h"
+#include "MocapTextLines.h"
 #include "vtkMocapC3DReader.h"
 #include "vtkMocapTake.h"
 
@@ -365,7 +366,7 @@ TEST(TestMocapC3DBadInput, ManyAnalogChannelsInATinyFile)
   });
   EXPECT_EQ(ExpectWarning(Save("many-analog.c3d", bytes), "complete frames are there"), 0);
   std::vector<std::string> labels(65535, "CH");
-  labels = mocap::c3d::UniqueLabels(labels);
+  labels = mocap::text::UniqueNames(labels);
   EXPECT_EQ(labels[0], "CH");
   EXPECT_EQ(labels[1], "CH_2");
   EXPECT_EQ(labels[65534], "CH_65535");

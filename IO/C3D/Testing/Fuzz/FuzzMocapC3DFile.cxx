@@ -2,6 +2,7 @@
 // parsed and parse that again. Must never crash, read out of bounds, hang or allocate beyond a
 // small multiple of the input size. Run: Testing/Fuzzing/run.sh 300 C3D
 #include "MocapC3DFile.h"
+#include "MocapTextLines.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -23,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> warnings;
   (void)mocap::c3d::Events(decoded.Model);
   (void)mocap::c3d::PointLabels(decoded.Model, decoded.Shape.Points, warnings);
-  (void)mocap::c3d::UniqueLabels(
+  (void)mocap::text::UniqueNames(
     mocap::c3d::AnalogLabels(decoded.Model, decoded.Shape.AnalogChannels, warnings));
 
   // The writer kernel on whatever the parser accepted: the section it writes must parse back

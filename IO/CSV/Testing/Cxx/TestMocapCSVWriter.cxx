@@ -157,3 +157,82 @@ TEST(CSVWriter, ReadsBackWithUnitsRateAndRealFrameTimes)
   ASSERT_EQ(writer->Write(), 1);
   EXPECT_EQ(Slurp(again), Slurp(path));
 }
+
+// Walk1.c3d and Sample_Jump2.c3d label two markers RKNE; the reader refuses a column name
+// twice, so the writer names the second RKNE_2 (the next free suffix: here RKNE_3, because a
+// joint is already called RKNE_2). The take read back has every joint, in order.
+TEST(CSVWriter, RepeatedNamesAreMadeUniqueAndReadBack)
+{
+  vtkNew<vtkPolyData> take;
+  ASSERT_TRUE(vtkMocapTake::Initialize(take, 2, 4, false));
+  const char* names[4] = { "RKNE", "LKNE", "RKNE", "RKNE_2" };
+  for (int j = 0; j < 4; ++j)
+  {
+    vtkMocapTake::SetJoint(take, j, names[j], -1);
+    for (int f = 0; f < 2; ++f)
+    {
+      take->GetPoints()->SetPoint(f * 4 + j, j, f, 10 * j + f);
+    }
+  }
+  vtkMocapTake::SetFrameRate(take, 60.0);
+  vtkMocapTake::SetFieldString(take->GetFieldData(), mocap::arrays::Units, "mm");
+  const std::string path = mocap::testing::TemporaryFile("repeated.csv");
+  vtkNew<vtkMocapCSVWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(take);
+  ASSERT_EQ(writer->Write(), 1);
+  const std::string text = Slurp(path);
+  EXPECT_NE(text.find("frame,time,RKNE.x,RKNE.y,RKNE.z,LKNE.x,LKNE.y,LKNE.z,"
+                      "RKNE_3.x,RKNE_3.y,RKNE_3.z,RKNE_2.x,RKNE_2.y,RKNE_2.z\n"),
+    std::string::npos)
+    << text;
+
+  vtkNew<vtkMocapSensorTableReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0);
+  vtkPolyData* back = reader->GetOutput();
+  ASSERT_EQ(vtkMocapTake::GetNumberOfJoints(back), 4);
+  const char* expected[4] = { "RKNE", "LKNE", "RKNE_3", "RKNE_2" };
+  for (int j = 0; j < 4; ++j)
+  {
+    EXPECT_EQ(vtkMocapTake::GetJointName(back, j), expected[j]);
+    EXPECT_EQ(back->GetPoints()->GetPoint(4 + j)[2], 10 * j + 1);
+  }
+}
+
+// A unit quaternion read back from a table keeps its bits (it used to be divided by its norm,
+// which moved the last digit of 0.9855484845412207), so that CSV -> CSV is byte-identical.
+TEST(CSVWriter, OrientationsReadBackBitForBit)
+{
+  vtkNew<vtkPolyData> take;
+  ASSERT_TRUE(vtkMocapTake::Initialize(take, 1, 1, true));
+  vtkMocapTake::SetJoint(take, 0, "LeftHand", -1);
+  vtkMocapTake::SetFrameRate(take, 120.0);
+  vtkMocapTake::SetFieldString(take->GetFieldData(), mocap::arrays::Units, "cm");
+  // a frame of Data/01_01.bvh as the BVH reader makes it
+  const double q[4] = { 0.9855484845412207, -0.029949808773442187, -0.019778831091851596,
+    0.16554755030980528 };
+  take->GetPointData()->GetArray(mocap::arrays::Orientation)->SetTuple(0, q);
+  const std::string path = mocap::testing::TemporaryFile("unit.csv");
+  vtkNew<vtkMocapCSVWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(take);
+  ASSERT_EQ(writer->Write(), 1);
+
+  vtkNew<vtkMocapSensorTableReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0);
+  double back[4];
+  reader->GetOutput()->GetPointData()->GetArray(mocap::arrays::Orientation)->GetTuple(0, back);
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_EQ(back[c], q[c]) << c;
+  }
+  const std::string again = mocap::testing::TemporaryFile("unit2.csv");
+  writer->SetFileName(again.c_str());
+  writer->SetInputData(reader->GetOutput());
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_EQ(Slurp(again), Slurp(path));
+}
