@@ -5,17 +5,28 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   const char* text = reinterpret_cast<const char*>(data);
+  // The header-only parse (what UpdateInformation reads) first: it must agree with the full
+  // parse on the skeleton whenever both succeed, and succeed whenever the full parse does.
+  mocap::bvh::Document header;
+  std::string headerError;
+  const bool headerParsed = mocap::bvh::ParseHeader(text, size, header, headerError);
   mocap::bvh::Document doc;
   std::string error;
   if (!mocap::bvh::ParseStructure(text, size, doc, error))
   {
     return 0;
+  }
+  if (!headerParsed || header.Joints.size() != doc.Joints.size() ||
+    header.ChannelCount != doc.ChannelCount)
+  {
+    std::abort();
   }
   // Rows are indexed from the bytes, so this is bounded by the input size.
   std::vector<double> motion(doc.Frames() * doc.ChannelCount);

@@ -10,6 +10,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
+  // The header-only parse (what UpdateInformation reads): it must succeed whenever the full
+  // parse does, and name the same markers.
+  mocap::trc::Table header;
+  mocap::trc::HeaderSummary summary;
+  std::string headerError;
+  std::vector<std::string> headerWarnings;
+  const bool headerParsed = mocap::trc::ParseHeader(
+    reinterpret_cast<const char*>(data), size, header, summary, headerError, headerWarnings);
   mocap::trc::Table table;
   std::string error;
   std::vector<std::string> warnings;
@@ -20,6 +28,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::abort(); // a failure must say why
     }
     return 0;
+  }
+  if (!headerParsed || header.Markers() != table.Markers())
+  {
+    std::abort();
   }
   if (table.Coordinates.size() != table.Frames() * table.Markers() * 3 ||
     table.Valid.size() != table.Frames() * table.Markers() || !(table.DataRate > 0.0))
