@@ -22,11 +22,14 @@
 #include "vtkContextActor.h"
 #include "vtkContextScene.h"
 #include "vtkImageData.h"
+#include "vtkImageMapper.h"
 #include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper2D.h"
 #include "vtkProperty2D.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -37,6 +40,9 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTimerLog.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkCellArray.h"
+#include "vtkActor2D.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,6 +89,14 @@ struct Editor
   vtkNew<vtkTextActor> Status, Help, Message;
   vtkNew<vtkSliderRepresentation2D> SliderRep;
   vtkNew<vtkSliderWidget> Slider;
+  // The strip chart is drawn once per take into StripImage (a vtkContextActor repaints every
+  // item, text included, on every render); only the cursor and the selection move on scrub.
+  vtkNew<vtkImageData> StripImage;
+  vtkNew<vtkImageMapper> StripMapper;
+  vtkNew<vtkActor2D> StripActor;
+  vtkNew<vtkPolyData> CursorLine, SelectionBox;
+  vtkNew<vtkActor2D> CursorActor, SelectionActor;
+  bool StripStale = true;
   bool HasIndex = false;
   double Time = 0.0;
   double Selection[2] = { 0.0, 0.0 };
@@ -148,6 +162,7 @@ struct Editor
       this->Strip->SetIndex(this->Index->GetOutput());
       this->Strip->GetMarks()->SetEventsFromTake(this->Take->GetFieldData());
     }
+    this->StripStale = true;
     this->SliderRep->SetMinimumValue(this->Start());
     this->SliderRep->SetMaximumValue(std::max(this->End(), this->Start() + 1e-6));
     this->SetTime(this->Time);
@@ -160,10 +175,86 @@ struct Editor
     this->View->SetSkeleton(this->Skeleton->GetOutput());
     this->View->Update();
     this->Follow();
-    this->Strip->GetMarks()->SetCursorTime(this->Time);
-    this->Strip->GetMarks()->SetSelectionRange(this->Selection);
+    this->PlaceMarks();
     this->SliderRep->SetValue(this->Time);
     this->UpdateStatus();
+  }
+
+  double XAtTime(double t) const
+  {
+    const double span0 = this->Start(), span1 = this->Start() + this->Frames() / this->Rate();
+    return this->StripX0() + (t - span0) / (span1 - span0) * (this->StripX1() - this->StripX0());
+  }
+
+  // The cursor line and the selection box over the strip image, in window pixels.
+  void PlaceMarks()
+  {
+    const double x = this->XAtTime(this->Time), y0 = this->StripY0(), y1 = this->StripY1();
+    vtkPoints* line = this->CursorLine->GetPoints();
+    line->SetPoint(0, x, y0, 0.0);
+    line->SetPoint(1, x, y1, 0.0);
+    line->Modified();
+    const bool selected = this->Selection[1] > this->Selection[0];
+    const double s0 = this->XAtTime(this->Selection[0]), s1 = this->XAtTime(this->Selection[1]);
+    vtkPoints* box = this->SelectionBox->GetPoints();
+    box->SetPoint(0, s0, y0, 0.0);
+    box->SetPoint(1, s1, y0, 0.0);
+    box->SetPoint(2, s1, y1, 0.0);
+    box->SetPoint(3, s0, y1, 0.0);
+    box->Modified();
+    this->CursorActor->SetVisibility(this->HasIndex);
+    this->SelectionActor->SetVisibility(this->HasIndex && selected);
+  }
+
+  // Draw the strip chart alone into StripImage (once per take; see StripImage).
+  void RedrawStrip()
+  {
+    this->StripStale = false;
+    this->StripActor->SetVisibility(false);
+    if (!this->HasIndex)
+    {
+      return;
+    }
+    const int cursor = this->CursorActor->GetVisibility();
+    const int selection = this->SelectionActor->GetVisibility();
+    const int status = this->Status->GetVisibility(), message = this->Message->GetVisibility();
+    this->CursorActor->SetVisibility(false);
+    this->SelectionActor->SetVisibility(false);
+    this->Status->SetVisibility(false);
+    this->Message->SetVisibility(false);
+    this->SliderRep->SetVisibility(false);
+    this->Scene3D->DrawOff();
+    this->ChartActor->SetVisibility(true);
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetViewport(0.0, 0.0, 1.0, 0.4);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOn();
+    grab->SetInputBufferTypeToRGB();
+    grab->Update();
+    this->StripImage->DeepCopy(grab->GetOutput());
+    this->StripImage->SetOrigin(0.0, 0.0, 0.0);
+    int extent[6];
+    this->StripImage->GetExtent(extent);
+    this->StripImage->SetExtent(0, extent[1] - extent[0], 0, extent[3] - extent[2], 0, 0);
+    this->StripMapper->Modified();
+    this->ChartActor->SetVisibility(false);
+    this->Scene3D->DrawOn();
+    this->SliderRep->SetVisibility(true);
+    this->CursorActor->SetVisibility(cursor);
+    this->SelectionActor->SetVisibility(selection);
+    this->Status->SetVisibility(status);
+    this->Message->SetVisibility(message);
+    this->StripActor->SetVisibility(true);
+  }
+
+  // Before each render: the strip image is redrawn only after the take changed.
+  void Prepare()
+  {
+    if (this->StripStale)
+    {
+      this->RedrawStrip();
+    }
   }
 
   // Keep the body in view: move the camera with the body's centre, keep its direction.
@@ -439,13 +530,22 @@ public:
     e.SetTime(t);
     this->Render();
   }
-  void Render() { this->Interactor->Render(); }
+  void Render()
+  {
+    this->E->Prepare();
+    this->Interactor->Render();
+  }
 
 private:
   bool Dragging = false;
   double Anchor = 0.0;
 };
 vtkStandardNewMacro(EditorStyle);
+
+double SecondsSince(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 void Build(Editor& e)
 {
@@ -469,6 +569,50 @@ void Build(Editor& e)
   e.Strip->LayOut(static_cast<float>(e.StripX0()), static_cast<float>(e.StripY0()),
     static_cast<float>(e.StripX1() - e.StripX0()), static_cast<float>(e.StripY1() - e.StripY0()));
   e.ChartActor->GetScene()->AddItem(e.Strip);
+  e.ChartActor->SetVisibility(false);
+  e.StripMapper->SetInputData(e.StripImage);
+  e.StripMapper->SetColorWindow(255.0);
+  e.StripMapper->SetColorLevel(127.5);
+  e.StripActor->SetMapper(e.StripMapper);
+  e.StripActor->SetPosition(0.0, 0.0);
+  e.StripActor->SetLayerNumber(0);
+  e.StripActor->SetVisibility(false);
+  e.Overlay->AddActor2D(e.StripActor);
+  {
+    vtkNew<vtkPoints> line, box;
+    line->SetNumberOfPoints(2);
+    box->SetNumberOfPoints(4);
+    for (vtkIdType i = 0; i < 4; ++i)
+    {
+      box->SetPoint(i, 0.0, 0.0, 0.0);
+      if (i < 2)
+      {
+        line->SetPoint(i, 0.0, 0.0, 0.0);
+      }
+    }
+    vtkNew<vtkCellArray> lines, quads;
+    const vtkIdType segment[2] = { 0, 1 }, quad[4] = { 0, 1, 2, 3 };
+    lines->InsertNextCell(2, segment);
+    quads->InsertNextCell(4, quad);
+    e.CursorLine->SetPoints(line);
+    e.CursorLine->SetLines(lines);
+    e.SelectionBox->SetPoints(box);
+    e.SelectionBox->SetPolys(quads);
+  }
+  // The same look as vtkMocapTimeMarks' cursor and selection.
+  vtkNew<vtkPolyDataMapper2D> cursorMapper, selectionMapper;
+  cursorMapper->SetInputData(e.CursorLine);
+  selectionMapper->SetInputData(e.SelectionBox);
+  e.CursorActor->SetMapper(cursorMapper);
+  e.CursorActor->GetProperty()->SetColor(170 / 255.0, 0.0, 0.0);
+  e.CursorActor->GetProperty()->SetLineWidth(2.5f);
+  e.CursorActor->SetLayerNumber(2);
+  e.SelectionActor->SetMapper(selectionMapper);
+  e.SelectionActor->GetProperty()->SetColor(40 / 255.0, 110 / 255.0, 220 / 255.0);
+  e.SelectionActor->GetProperty()->SetOpacity(70 / 255.0);
+  e.SelectionActor->SetLayerNumber(1);
+  e.Overlay->AddActor2D(e.SelectionActor);
+  e.Overlay->AddActor2D(e.CursorActor);
 
   e.Status->GetTextProperty()->SetFontSize(14);
   e.Status->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
@@ -578,6 +722,7 @@ int main(int argc, char** argv)
     {
       throw mocap::app::InputError(error);
     }
+    const double readSeconds = SecondsSince(opened);
     if (!bodyMap.empty() && !e.Map->ReadJSONFile(bodyMap.c_str()))
     {
       throw mocap::app::InputError(mocap::app::LastVTKError());
@@ -595,6 +740,7 @@ int main(int argc, char** argv)
       throw mocap::app::InputError(display);
     }
     e.Window->SetOffScreenRendering(batch ? 1 : 0);
+    const double setupSeconds = SecondsSince(opened);
     Build(e);
     e.Take = e.Edits->GetOutput();
     e.Time = vtkMocapTake::GetStartTime(e.Take);
@@ -622,26 +768,32 @@ int main(int argc, char** argv)
       editor->SetTime(editor->SliderRep->GetValue());
     });
     e.Slider->AddObserver(vtkCommand::InteractionEvent, onSlide);
+    e.Prepare();
+    const double preparedSeconds = SecondsSince(opened);
     e.Window->Render();
-    const double openSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - opened).count();
+    const double openSeconds = SecondsSince(opened);
     if (quit)
     {
-      std::printf("opened %s (%lld frames) in %.3f s\n", e.Input.c_str(),
-        static_cast<long long>(e.Frames()), openSeconds);
+      std::printf("opened %s (%lld frames) in %.3f s (read %.3f, edit list %.3f, index and "
+                  "views %.3f, first render %.3f)\n",
+        e.Input.c_str(), static_cast<long long>(e.Frames()), openSeconds, readSeconds,
+        setupSeconds - readSeconds, preparedSeconds - setupSeconds, openSeconds - preparedSeconds);
       if (scrub > 0)
       {
         // What a drag along the slider does: a new time, the skeleton, the cursor, a render.
         const auto t0 = std::chrono::steady_clock::now();
+        double drawing = 0.0;
         for (int i = 0; i < scrub; ++i)
         {
           e.SetTime(e.Start() + (e.End() - e.Start()) * (i + 0.5) / scrub);
+          e.Prepare();
+          const auto t1 = std::chrono::steady_clock::now();
           e.Window->Render();
+          drawing += SecondsSince(t1);
         }
-        const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("scrubbed %d times in %.3f s: %.1f frames per second\n", scrub, seconds,
-          scrub / seconds);
+        const double seconds = SecondsSince(t0);
+        std::printf("scrubbed %d times in %.3f s: %.1f frames per second (render %.1f %%)\n",
+          scrub, seconds, scrub / seconds, 100.0 * drawing / seconds);
       }
       return;
     }
@@ -652,6 +804,7 @@ int main(int argc, char** argv)
       recorder->ReadFromInputStringOn();
       recorder->SetInputString(playText.c_str());
       recorder->Play();
+      e.Prepare();
       e.Window->Render();
       if (!screenshot.empty())
       {

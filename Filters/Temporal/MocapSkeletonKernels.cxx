@@ -26,6 +26,37 @@ long long FrameAtTime(double t, double start, double rate, long long frames)
   return static_cast<long long>(f);
 }
 
+long long FrameAtTime(double t, const double* times, long long frames)
+{
+  if (frames <= 0 || !times || !std::isfinite(t))
+  {
+    return 0;
+  }
+  const double* after = std::lower_bound(times, times + frames, t);
+  if (after == times)
+  {
+    return 0;
+  }
+  if (after == times + frames)
+  {
+    return frames - 1;
+  }
+  const long long f = after - times;
+  return t - times[f - 1] <= times[f] - t ? f - 1 : f;
+}
+
+bool AreFrameTimes(const double* times, long long frames)
+{
+  for (long long f = 0; f < frames; ++f)
+  {
+    if (!std::isfinite(times[f]) || (f > 0 && !(times[f] > times[f - 1])))
+    {
+      return false;
+    }
+  }
+  return frames > 0;
+}
+
 namespace
 {
 std::string Lower(const std::string& s)

@@ -32,6 +32,19 @@ MOCAPVTKFILTERSTEMPORAL_EXPORT long long FrameAtTime(
   double t, double start, double rate, long long frames);
 
 /**
+ * The frame whose time in `times` (`frames` values, increasing) is nearest to `t`, clamped to
+ * [0, frames - 1]; the earlier frame on a tie; 0 when frames is not positive.
+ */
+MOCAPVTKFILTERSTEMPORAL_EXPORT long long FrameAtTime(
+  double t, const double* times, long long frames);
+
+/**
+ * Whether `times` (`frames` values) can serve as frame times: every value finite and each
+ * larger than the one before.
+ */
+MOCAPVTKFILTERSTEMPORAL_EXPORT bool AreFrameTimes(const double* times, long long frames);
+
+/**
  * The side of a joint or marker from its name, by the conventions of the formats we read:
  * "Left..."/"Right..." anywhere (LeftUpLeg, Character1_RightHand), a leading L or R before an
  * upper-case letter, digit or separator (LHipJoint, RFHD, L_IAS, R.ASIS), a leading "l_"/"r_"

@@ -25,6 +25,48 @@
 
 vtkStandardNewMacro(vtkMocapSkeleton);
 
+namespace
+{
+// The take's frame times: field data `FrameTimes` when it holds one increasing finite time per
+// frame, else StartTime + f / FrameRate. Empty when the take has no frames or no rate.
+std::vector<double> FrameTimesOf(vtkPolyData* take)
+{
+  const vtkIdType frames = vtkMocapTake::GetNumberOfFrames(take);
+  const double rate = vtkMocapTake::GetFrameRate(take);
+  const double start = vtkMocapTake::GetStartTime(take);
+  std::vector<double> times;
+  if (frames <= 0)
+  {
+    return times;
+  }
+  auto* own =
+    vtkDataArray::SafeDownCast(take->GetFieldData()->GetAbstractArray(mocap::arrays::FrameTimes));
+  if (own && own->GetNumberOfTuples() == frames && own->GetNumberOfComponents() == 1)
+  {
+    times.resize(static_cast<std::size_t>(frames));
+    for (vtkIdType f = 0; f < frames; ++f)
+    {
+      times[f] = own->GetComponent(f, 0);
+    }
+    if (mocap::skeleton::AreFrameTimes(times.data(), frames))
+    {
+      return times;
+    }
+    times.clear();
+  }
+  if (!(rate > 0.0))
+  {
+    return times;
+  }
+  times.resize(static_cast<std::size_t>(frames));
+  for (vtkIdType f = 0; f < frames; ++f)
+  {
+    times[f] = start + static_cast<double>(f) / rate;
+  }
+  return times;
+}
+} // namespace
+
 int vtkMocapSkeleton::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
@@ -40,36 +82,42 @@ int vtkMocapSkeleton::RequestInformation(
   outInfo->Remove(SDDP::TIME_STEPS());
   outInfo->Remove(SDDP::TIME_RANGE());
 
-  vtkIdType frames = 0;
-  int joints = 0;
-  double rate = 0.0, start = 0.0;
-  if (!vtkMocapTake::GetTakeInformation(inInfo, frames, joints, rate, start))
+  // The whole take is needed for any time, and its own frame times (field data `FrameTimes`,
+  // e.g. a TRC whose rows keep irregular times) are only in the data: bring the source up to
+  // date here, once (a later time request does not re-execute it).
+  if (this->GetNumberOfInputConnections(0) > 0)
   {
-    // A source that does not publish the take keys: the whole take is needed anyway, so it is
-    // brought up to date here once and its times are read from its field data.
-    if (this->GetNumberOfInputConnections(0) > 0)
+    int port = 0;
+    vtkAlgorithm* source = this->GetInputAlgorithm(0, 0, port);
+    source->Update(port);
+  }
+  vtkPolyData* take = vtkPolyData::GetData(inInfo);
+  std::vector<double> times;
+  if (take && take->GetNumberOfPoints() > 0)
+  {
+    times = FrameTimesOf(take);
+  }
+  else
+  {
+    // No data (a source that failed, or one that only publishes the take keys): the keys.
+    vtkIdType frames = 0;
+    int joints = 0;
+    double rate = 0.0, start = 0.0;
+    if (vtkMocapTake::GetTakeInformation(inInfo, frames, joints, rate, start) && frames > 0 &&
+      rate > 0.0)
     {
-      int port = 0;
-      vtkAlgorithm* source = this->GetInputAlgorithm(0, 0, port);
-      source->Update(port);
-    }
-    vtkPolyData* take = vtkPolyData::GetData(inInfo);
-    if (take && take->GetNumberOfPoints() > 0)
-    {
-      frames = vtkMocapTake::GetNumberOfFrames(take);
-      rate = vtkMocapTake::GetFrameRate(take);
-      start = vtkMocapTake::GetStartTime(take);
+      times.resize(static_cast<std::size_t>(frames));
+      for (vtkIdType f = 0; f < frames; ++f)
+      {
+        times[f] = start + static_cast<double>(f) / rate;
+      }
     }
   }
-  if (frames <= 0 || !(rate > 0.0))
+  if (times.empty())
   {
     return 1;
   }
-  std::vector<double> times(static_cast<std::size_t>(frames));
-  for (vtkIdType f = 0; f < frames; ++f)
-  {
-    times[f] = start + static_cast<double>(f) / rate;
-  }
+  const vtkIdType frames = static_cast<vtkIdType>(times.size());
   outInfo->Set(SDDP::TIME_STEPS(), times.data(), static_cast<int>(frames));
   const double range[2] = { times.front(), times.back() };
   outInfo->Set(SDDP::TIME_RANGE(), range, 2);
@@ -109,10 +157,21 @@ int vtkMocapSkeleton::RequestData(
   {
     requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
-  const double rate = view.FrameRate() > 0.0 ? view.FrameRate() : 1.0;
-  const vtkIdType frame =
-    mocap::skeleton::FrameAtTime(requested, view.StartTime(), rate, view.Frames());
-  const double time = view.StartTime() + static_cast<double>(frame) / rate;
+  // Scrubbing re-executes this filter only: the times are recomputed when the take changes.
+  if (this->TimesTake != take || this->TimesStamp != take->GetMTime())
+  {
+    this->Times = FrameTimesOf(take);
+    this->TimesTake = take;
+    this->TimesStamp = take->GetMTime();
+  }
+  const std::vector<double>& times = this->Times;
+  vtkIdType frame = 0;
+  double time = view.StartTime();
+  if (static_cast<vtkIdType>(times.size()) == view.Frames())
+  {
+    frame = mocap::skeleton::FrameAtTime(requested, times.data(), view.Frames());
+    time = times[frame];
+  }
   const int joints = view.Joints();
 
   vtkNew<vtkPoints> points;

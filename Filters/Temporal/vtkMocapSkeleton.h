@@ -16,23 +16,26 @@
  * - `Side` (uint8: 0 centre, 1 left, 2 right, from the joint's name, see
  *   mocap::skeleton::JointSide) and `Head` (uint8: 1 for the head joint).
  * Field data: `Frame` (vtkIdType), `Time` (double, seconds), and the take's `FrameRate`,
- * `StartTime`, `Units`, `UpAxis`, `JointNames`, `JointParents` passed through. The output's
- * DATA_TIME_STEP is the time of the frame shown (StartTime + Frame / FrameRate), so
- * vtkTemporalInterpolator interpolates between the two frames around a requested time.
+ * `StartTime`, `Units`, `UpAxis`, `JointNames` (the names: `JointIndex` indexes them),
+ * `JointParents` passed through. The output's DATA_TIME_STEP is the time of the frame shown,
+ * so vtkTemporalInterpolator interpolates between the two frames around a requested time.
  *
- * Pipeline information: TIME_STEPS = StartTime + f / FrameRate for f = 0 .. F - 1 and
- * TIME_RANGE = [first, last]. They are computed from the take information keys
- * (vtkMocapTake::NUMBER_OF_FRAMES, FRAME_RATE, START_TIME) when the input publishes them, and
- * otherwise from the input data object when it is already there (e.g. SetInputData). The time
+ * The take's frame times: its field data `FrameTimes` when that holds one increasing time per
+ * frame (a TRC or sensor table whose rows keep their own, possibly irregular, times), else
+ * StartTime + f / FrameRate. Pipeline information: TIME_STEPS = those F times and TIME_RANGE
+ * = [first, last]. RequestInformation brings the input up to date once to learn them (the
+ * whole take is needed for any time anyway); with no input data, the take information keys
+ * (vtkMocapTake::NUMBER_OF_FRAMES, FRAME_RATE, START_TIME) give regular times. The time
  * request is not passed upstream, so scrubbing re-executes this filter only.
  *
  * Settings:
  * - KeepMissingBones (default false): when false, a bone with a missing end (Valid 0) is left
  *   out, so a gap does not draw a line to wherever the missing sample is stored; when true
  *   every frame has the same lines (a fixed topology).
- * - PointNames (default true): the `JointName` string array in point data. VTK 9.1's
- *   vtkTemporalInterpolator dereferences every point array as numeric and crashes on a string
- *   array: turn PointNames off in front of it (`JointIndex` indexes field data `JointNames`).
+ * - PointNames (default false): also a `JointName` string array in point data. Off by
+ *   default because VTK 9.1's vtkTemporalInterpolator takes every point array as numeric and
+ *   crashes on a string array; the names are always in field data `JointNames`, indexed by
+ *   point data `JointIndex`.
  *
  * This interface is what the ParaView plugin exposes; keep it stable.
  */
@@ -41,6 +44,8 @@
 
 #include "MocapVTKFiltersTemporalModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <vector> // for std::vector
 
 class MOCAPVTKFILTERSTEMPORAL_EXPORT vtkMocapSkeleton : public vtkPolyDataAlgorithm
 {
@@ -57,7 +62,7 @@ public:
   ///@}
 
   ///@{
-  /// Names of the joints as point data `JointName` (default true).
+  /// Names of the joints also as point data `JointName` (default false; see above).
   vtkSetMacro(PointNames, bool);
   vtkGetMacro(PointNames, bool);
   vtkBooleanMacro(PointNames, bool);
@@ -76,10 +81,15 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool KeepMissingBones = false;
-  bool PointNames = true;
+  bool PointNames = false;
   vtkIdType LastFrame = -1;
 
 private:
+  // The frame times of the take last executed on (see FrameTimesOf), and what they belong to.
+  std::vector<double> Times;
+  vtkMTimeType TimesStamp = 0;
+  const void* TimesTake = nullptr;
+
   vtkMocapSkeleton(const vtkMocapSkeleton&) = delete;
   void operator=(const vtkMocapSkeleton&) = delete;
 };

@@ -6,9 +6,9 @@ mocap_add_gtest(TestMocapTrajectories
   SOURCES TestMocapTrajectories.cxx
   LINK MocapVTK::FiltersTemporal MocapVTK::CommonCore
   LABELS unit)
-if (TARGET MocapVTK::IOBVH)
+if (TARGET MocapVTK::IOBVH AND TARGET MocapVTK::IOTRC)
   mocap_add_gtest(TestMocapSkeletonCorpus
     SOURCES TestMocapSkeletonCorpus.cxx
-    LINK MocapVTK::FiltersTemporal MocapVTK::IOBVH MocapVTK::CommonCore
+    LINK MocapVTK::FiltersTemporal MocapVTK::IOBVH MocapVTK::IOTRC MocapVTK::CommonCore
     LABELS data)
 endif ()

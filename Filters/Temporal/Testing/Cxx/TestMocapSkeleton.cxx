@@ -8,6 +8,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -90,6 +91,15 @@ TEST(SkeletonKernels, FrameAtTimeRoundsAndClamps)
   EXPECT_EQ(mocap::skeleton::FrameAtTime(-5.0, 1.0, 10.0, 10), 0);
   EXPECT_EQ(mocap::skeleton::FrameAtTime(99.0, 1.0, 10.0, 10), 9);
   EXPECT_EQ(mocap::skeleton::FrameAtTime(1.5, 1.0, 0.0, 10), 0);
+  const double times[] = { 0.0, 0.04, 0.5, 0.54 };
+  EXPECT_EQ(mocap::skeleton::FrameAtTime(-1.0, times, 4), 0);
+  EXPECT_EQ(mocap::skeleton::FrameAtTime(0.02, times, 4), 0); // a tie: the earlier frame
+  EXPECT_EQ(mocap::skeleton::FrameAtTime(0.3, times, 4), 2);
+  EXPECT_EQ(mocap::skeleton::FrameAtTime(0.52, times, 4), 2);
+  EXPECT_EQ(mocap::skeleton::FrameAtTime(9.0, times, 4), 3);
+  EXPECT_TRUE(mocap::skeleton::AreFrameTimes(times, 4));
+  const double repeated[] = { 0.0, 0.04, 0.04 };
+  EXPECT_FALSE(mocap::skeleton::AreFrameTimes(repeated, 3));
 }
 
 TEST(SkeletonKernels, SidesFromTheCorpusNamingConventions)
@@ -149,7 +159,7 @@ TEST(Skeleton, PublishesTheFrameTimes)
   EXPECT_DOUBLE_EQ(range[1], 1.9);
 }
 
-TEST(Skeleton, TimeStepsFromTheInformationKeysWithoutReading)
+TEST(Skeleton, TimeStepsReadTheSourceOnce)
 {
   vtkNew<KeyedSource> source;
   vtkNew<vtkMocapSkeleton> skeleton;
@@ -158,17 +168,61 @@ TEST(Skeleton, TimeStepsFromTheInformationKeysWithoutReading)
   vtkInformation* info = skeleton->GetOutputInformation(0);
   ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 10);
   EXPECT_DOUBLE_EQ(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[9], 1.9);
-  EXPECT_EQ(source->Runs, 0);
+  // The take's own frame times are only in its data: read once, never again for a new time.
+  EXPECT_EQ(source->Runs, 1);
   skeleton->UpdateTimeStep(1.3);
   skeleton->UpdateTimeStep(1.8);
   EXPECT_EQ(source->Runs, 1);
   EXPECT_EQ(skeleton->GetLastFrame(), 8);
 }
 
+TEST(Skeleton, IrregularFrameTimesAreTheTimeSteps)
+{
+  // Rows that keep their own times (as std_walking2_markers.trc does): not 1.0 + f / 10.
+  auto take = ChainTake();
+  const double own[10] = { 0.0, 0.04, 0.08, 0.5, 0.54, 1.0, 2.0, 2.04, 4.0, 4.992 };
+  vtkNew<vtkDoubleArray> times;
+  times->SetName(mocap::arrays::FrameTimes);
+  for (double t : own)
+  {
+    times->InsertNextValue(t);
+  }
+  take->GetFieldData()->AddArray(times);
+  vtkNew<vtkPassThrough> upstream;
+  upstream->SetInputDataObject(take);
+  vtkNew<vtkMocapSkeleton> skeleton;
+  skeleton->SetInputConnection(upstream->GetOutputPort());
+  skeleton->UpdateInformation();
+  vtkInformation* info = skeleton->GetOutputInformation(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  ASSERT_EQ(info->Length(SDDP::TIME_STEPS()), 10);
+  for (int f = 0; f < 10; ++f)
+  {
+    EXPECT_DOUBLE_EQ(info->Get(SDDP::TIME_STEPS())[f], own[f]) << f;
+  }
+  EXPECT_DOUBLE_EQ(info->Get(SDDP::TIME_RANGE())[0], 0.0);
+  EXPECT_DOUBLE_EQ(info->Get(SDDP::TIME_RANGE())[1], 4.992);
+  skeleton->UpdateTimeStep(1.4); // nearest own time: 1.0 (frame 5), not 1.0 + 4 / 10
+  EXPECT_EQ(skeleton->GetLastFrame(), 5);
+  EXPECT_DOUBLE_EQ(skeleton->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()),
+    1.0);
+  double p[3];
+  skeleton->GetOutput()->GetPoint(0, p);
+  EXPECT_DOUBLE_EQ(p[0], 5.0);
+  skeleton->UpdateTimeStep(4.5); // between 4.0 and 4.992: 4.992 is nearer
+  EXPECT_EQ(skeleton->GetLastFrame(), 9);
+  // Times that are not increasing are not frame times: the rate's times are used.
+  times->SetValue(4, 0.3);
+  times->Modified();
+  skeleton->UpdateInformation();
+  EXPECT_DOUBLE_EQ(info->Get(SDDP::TIME_STEPS())[4], 1.4);
+}
+
 TEST(Skeleton, TheTakeAtTheRequestedTime)
 {
   vtkNew<vtkMocapSkeleton> skeleton;
   skeleton->SetInputData(ChainTake());
+  skeleton->PointNamesOn();
   skeleton->UpdateTimeStep(1.52); // nearest frame: 5
   vtkPolyData* out = skeleton->GetOutput();
   ASSERT_EQ(out->GetNumberOfPoints(), 4);
@@ -248,8 +302,7 @@ TEST(Skeleton, OnlyTheSkeletonReExecutesWhenTimeChanges)
 TEST(Skeleton, TemporalInterpolatorBetweenFrames)
 {
   vtkNew<vtkMocapSkeleton> skeleton;
-  skeleton->SetInputData(ChainTake());
-  skeleton->PointNamesOff(); // VTK 9.1's interpolator crashes on a string point array
+  skeleton->SetInputData(ChainTake()); // default settings: no string array in point data
   vtkNew<vtkTemporalInterpolator> interpolator;
   interpolator->SetInputConnection(skeleton->GetOutputPort());
   interpolator->UpdateTimeStep(1.425); // a quarter of the way from frame 4 to frame 5
@@ -261,6 +314,15 @@ TEST(Skeleton, TemporalInterpolatorBetweenFrames)
   EXPECT_NEAR(p[0], 4.25, 1e-9);
   EXPECT_NEAR(p[1], 1.0, 1e-12);
   EXPECT_EQ(out->GetNumberOfLines(), 3);
+  // The names stay reachable: JointIndex (interpolated between equal values) indexes the
+  // skeleton's field data JointNames (the interpolator's output has no field data).
+  vtkDataArray* index = out->GetPointData()->GetArray("JointIndex");
+  ASSERT_NE(index, nullptr);
+  auto* names = vtkStringArray::SafeDownCast(
+    skeleton->GetOutput()->GetFieldData()->GetAbstractArray(mocap::arrays::JointNames));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(static_cast<vtkIdType>(index->GetComponent(3, 0))), "RightHand");
+  EXPECT_EQ(out->GetPointData()->GetAbstractArray("JointName"), nullptr);
 }
 
 TEST(Skeleton, RejectsAnInputThatIsNotATake)

@@ -3,6 +3,7 @@
 #include "MocapTestSupport.h"
 #include "vtkMocapBVHReader.h"
 #include "vtkMocapSkeleton.h"
+#include "vtkMocapTRCReader.h"
 
 #include "vtkInformation.h"
 #include "vtkPointData.h"
@@ -19,6 +20,7 @@ TEST(SkeletonCorpus, CMU0101FromTheReader)
   reader->SetFileName(path.c_str());
   vtkNew<vtkMocapSkeleton> skeleton;
   skeleton->SetInputConnection(reader->GetOutputPort());
+  skeleton->PointNamesOn();
   skeleton->UpdateInformation();
   vtkInformation* info = skeleton->GetOutputInformation(0);
   // MANIFEST: 2752 frames at 120 Hz (Frame Time .0083333).
@@ -50,4 +52,31 @@ TEST(SkeletonCorpus, CMU0101FromTheReader)
   EXPECT_EQ(heads, 1);
   skeleton->UpdateTimeStep(range[1]);
   EXPECT_EQ(skeleton->GetLastFrame(), 2751);
+}
+
+TEST(SkeletonCorpus, TRCRowsKeepTheirOwnTimes)
+{
+  // MANIFEST: std_walking2_markers.trc, 126 rows at "250 Hz" that keep the times of rows
+  // 0, 10, ..., 1240, 1248 of the original: 0, 0.04, ..., 4.96, 4.992 s.
+  MOCAP_CORPUS_FILE_OR_SKIP(path, "opensim-core/OpenSim/Common/Test/std_walking2_markers.trc");
+  vtkNew<vtkMocapTRCReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkMocapSkeleton> skeleton;
+  skeleton->SetInputConnection(reader->GetOutputPort());
+  mocap::testing::ExpectVTKMessages messages; // the reader warns about the off-grid times
+  skeleton->UpdateInformation();
+  vtkInformation* info = skeleton->GetOutputInformation(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  ASSERT_EQ(info->Length(SDDP::TIME_STEPS()), 126);
+  const double* steps = info->Get(SDDP::TIME_STEPS());
+  EXPECT_NEAR(steps[1], 0.04, 1e-12);
+  EXPECT_NEAR(steps[124], 4.96, 1e-12);
+  const double* range = info->Get(SDDP::TIME_RANGE());
+  EXPECT_NEAR(range[0], 0.0, 1e-12);
+  EXPECT_NEAR(range[1], 4.992, 1e-12);
+  skeleton->UpdateTimeStep(2.49); // row 62 holds time 2.48, row 63 2.52
+  EXPECT_EQ(skeleton->GetLastFrame(), 62);
+  EXPECT_NEAR(skeleton->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()),
+    2.48, 1e-12);
+  EXPECT_EQ(skeleton->GetOutput()->GetNumberOfPoints(), 44);
 }
