@@ -62,7 +62,7 @@ const char* HelpText =
   "  x          cut the selection\n"
   "  c          copy the selection\n"
   "  v          paste the clipboard at the cursor\n"
-  "  f          fill the selection (gap filler: not available in this build)\n"
+  "  f          fill the selection: re-interpolate it from the frames around it\n"
   "  z / y      undo / redo\n"
   "  s          save (never over the input unless --overwrite)\n"
   "  p          screenshot (PNG beside the output)\n"
@@ -366,8 +366,14 @@ struct Editor
         ok = this->Edits->Redo();
         break;
       case 'f':
-        this->Say("fill: the gap filler (vtkMocapGapFill) is not in this build");
-        return;
+        if (!selected)
+        {
+          this->Say("select a range on the strip first (drag on it)");
+          return;
+        }
+        what = "fill " + this->SelectionRange();
+        ok = this->Edits->Fill(this->SelectionRange().c_str());
+        break;
       default:
         return;
     }
@@ -658,7 +664,8 @@ int main(int argc, char** argv)
 {
   CLI::App cli("The motion editor: a 3-D body view, the motion index strip as a timeline (drag "
                "to select, the cursor follows playback), a time slider, keys for cut, copy, "
-               "paste at the cursor, undo, redo, play and save; h shows the keys.",
+               "paste at the cursor, fill the selection, undo, redo, play and save; h shows "
+               "the keys.",
     "mocap-editor");
   Editor e;
   std::string size = "1280x800", play, screenshot, bodyMap;

@@ -183,7 +183,9 @@ int vtkMocapBodyJoints::RequestTake(vtkPolyData* take, const mocap::TakeView& vi
   up.cwiseAbs().maxCoeff(&axis);
   vtkMocapTake::SetUpAxis(output, std::string(up[axis] < 0.0 ? "-" : "") + "XYZ"[axis]);
   vtkFieldData* in = take->GetFieldData();
-  for (const char* name : { mocap::arrays::SourceFormat, mocap::arrays::SourceFile })
+  // The frames are the take's: so are their own times and numbers (a TRC's irregular rows).
+  for (const char* name : { mocap::arrays::SourceFormat, mocap::arrays::SourceFile,
+         mocap::arrays::FrameTimes, mocap::arrays::FrameNumbers })
   {
     if (vtkAbstractArray* a = in->GetAbstractArray(name))
     {

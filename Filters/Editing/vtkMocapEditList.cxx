@@ -5,6 +5,8 @@
 #include "MocapTakeView.h"
 #include "vtkMocapTake.h"
 
+#include "vtkMocapGapFill.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
@@ -229,6 +231,38 @@ bool Perform(const std::vector<std::string>& w, const State& from, State& to,
     }
     return InsertTake(from.Take, clip, F, settings, to.Take, report, error);
   }
+  if (action == "fill")
+  {
+    // The frames A..B-1 of every joint re-interpolated from the frames around them
+    // (vtkMocapGapFill's frame-range mode, its default method); Valid 2 there.
+    FrameRange r;
+    if (!needs(2, 2, "a range A:B (e.g. 120:240 or 1s:2.5s)") || !range(r))
+    {
+      return false;
+    }
+    if (r.Begin < 1 || r.End > F - 1)
+    {
+      error = "fill " + w[1] + ": the range needs a frame before and after it (frames 1 to " +
+        std::to_string(F - 1) + ")";
+      return false;
+    }
+    vtkNew<vtkMocapGapFill> fill;
+    fill->SetInputData(take);
+    fill->SetFrameRange(r.Begin, r.End - 1);
+    fill->Update();
+    vtkPolyData* filled = fill->GetOutput();
+    if (vtkMocapTake::GetNumberOfFrames(filled) != F)
+    {
+      error = "fill " + w[1] + ": the gap filler failed";
+      return false;
+    }
+    auto result = vtkSmartPointer<vtkPolyData>::New();
+    result->ShallowCopy(filled);
+    AppendHistory(result, "fill " + std::to_string(r.Begin) + ":" + std::to_string(r.End));
+    to.Take.Take = result;
+    report.Seams.push_back(r.Begin);
+    return true;
+  }
   if (action == "resample")
   {
     if (!needs(2, 2, "a frame rate in Hz (resample 60)"))
@@ -245,7 +279,7 @@ bool Perform(const std::vector<std::string>& w, const State& from, State& to,
     return ResampleTake(from.Take, hz, to.Take, report, error);
   }
   error = "unknown action '" + action + "' (known: copy A:B, cut A:B, paste AT [FILE], " +
-    "trim A:B, resample HZ, append FILE)";
+    "trim A:B, fill A:B, resample HZ, append FILE)";
   return false;
 }
 } // namespace
@@ -343,6 +377,11 @@ bool vtkMocapEditList::Cut(const char* range)
 bool vtkMocapEditList::Trim(const char* range)
 {
   return this->ApplyAction((std::string("trim ") + (range ? range : "")).c_str());
+}
+
+bool vtkMocapEditList::Fill(const char* range)
+{
+  return this->ApplyAction((std::string("fill ") + (range ? range : "")).c_str());
 }
 
 bool vtkMocapEditList::Paste(const char* at)

@@ -16,9 +16,13 @@
  * - PasteTake(at, take, analog, label) / Append(take, analog, label): another take inserted
  *   before AT / at the end; `label` (e.g. its file name) is what ToText() writes for it.
  * - Resample(hz): a new frame rate over the same duration.
+ * - Fill(range): those frames of every joint re-interpolated from the frames around them
+ *   (vtkMocapGapFill's frame-range mode with its default method), marked Valid 2; the range
+ *   needs a frame before and after it.
  * - ApplyAction(text): one action in mocap-edit's language ("cut 120:240", "paste 2.5s",
- *   "resample 60", "paste 300 FILE", "append FILE"; the FILE forms need a clip loader, C++
- *   only). ApplyActions(text) applies several (one a line, or separated by ';') all or nothing.
+ *   "resample 60", "fill 120:240", "paste 300 FILE", "append FILE"; the FILE forms need a
+ *   clip loader, C++ only). ApplyActions(text) applies several (one a line, or separated by
+ *   ';') all or nothing.
  *
  * A failed edit changes nothing and returns false; GetLastError() says why in one sentence
  * (a range beyond the take, a reversed range, an unknown action, a paste with an empty
@@ -82,6 +86,7 @@ public:
   bool Cut(const char* range);
   bool Trim(const char* range);
   bool Paste(const char* at);
+  bool Fill(const char* range);
   bool PasteTake(const char* at, vtkPolyData* take, vtkTable* analog, const char* label);
   bool Append(vtkPolyData* take, vtkTable* analog, const char* label);
   bool Resample(double frameRate);

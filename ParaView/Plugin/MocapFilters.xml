@@ -33,7 +33,8 @@
       <Documentation
         short_help="The take at the current time: joints as points, bones as lines; animates.">
         The take at the animation time (the nearest frame): joints as points, one line per bone
-        from JointParents, point data Orientation, Valid, JointName, JointIndex, Side, Head.
+        from JointParents, point data Orientation, Valid, JointIndex, Side, Head (JointName
+        with PointNames); field data JointNames.
         Publishes the take's frame times as time steps; only this filter re-runs when the time
         changes. The readers already end in it (their Skeleton output); use it after a take
         filter.
@@ -54,6 +55,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep the bones with a missing end (default off: a bone whose end is missing
           at the current frame is left out).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PointNames" command="SetPointNames" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also the joint names as point data JointName (default off: a string
+          point array makes Temporal Interpolator fail; the names are in field data JointNames,
+          indexed by point data JointIndex).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
@@ -646,6 +654,126 @@
       <OutputPort name="Gaps" index="1"/>
       <Hints>
         <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapBodyJoints" class="vtkMocapBodyJoints" label="Body Joints">
+      <Documentation
+        short_help="Any recognised take as the body model's 15 joints, with bones.">
+        A take of the body model's 15 roles (Waist, Back, Head, shoulders, elbows, hands, hips,
+        knees, feet) with JointParents rooted at the Waist, from a marker set, sensor rig or
+        skeleton the body map recognises: a marker take gets bones. Valid 1 copies a measured
+        sample, 2 is computed, 0 a role the take lacks. The readers' Skeleton output already
+        goes through it for a take without bones (their UseBodyJoints property).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A take (vtkPolyData): a reader's Take output or a take filter's
+          output.</Documentation>
+      </InputProperty>
+      <SubProxy command="SetBodyMap">
+        <Proxy name="BodyMap" proxygroup="mocap_internal_filters" proxyname="MocapBodyMapCore"/>
+        <ExposedProperties>
+          <Property name="BuiltinName" exposed_name="BodyMap"/>
+          <Property name="JSON" exposed_name="BodyMapJSON" panel_visibility="advanced"/>
+        </ExposedProperties>
+      </SubProxy>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapJointAngles" class="vtkMocapJointAngles" label="Joint Angles">
+      <Documentation
+        short_help="Flexion, abduction and rotation of hips, knees, ankles, shoulders, elbows.">
+        A table, one row per frame: frame, time, then Joint.flexion, Joint.abduction and
+        Joint.rotation in degrees for the left and right hip, knee, ankle, shoulder and elbow
+        (ISB joint coordinate systems; NaN where a joint cannot be computed). Show it in a Line
+        Chart View with time as the X array.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A take: a skeleton with orientations (BVH) or a Plug-in-Gait-style
+          lower-body marker take.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Source" command="SetSource" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Skeleton"/>
+          <Entry value="2" text="Markers"/>
+        </EnumerationDomain>
+        <Documentation>Where the segment frames come from: Auto (default: the skeleton's
+          orientations when the take has them and a body map fits, else the markers),
+          Skeleton or Markers.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+        <View type="XYChartView"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapJointLimits" class="vtkMocapJointLimits" label="Joint Limits">
+      <Documentation
+        short_help="Brings joints outside their range of motion back to the nearest limit.">
+        Output 0: the take with every joint angle inside its range (the distal segment and
+        everything below it turned about the joint centre, so segment lengths are kept; moved
+        samples Valid 2, field data ClampedSamples). Output 1: one row per clamped angle
+        (frame, joint, angle, value, limit, degrees outside, correcting rotation).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A skeleton take with orientations (e.g. a BVH reader's Take
+          output).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="LimitsFile" command="SetLimitsFile" number_of_elements="1"
+        default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>A JSON file of limits applied over the default table of AAOS normal
+          values ("Joint.angle": [min, max] in degrees, or null); "" (default) uses the table
+          alone.</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Take" index="0"/>
+      <OutputPort name="Clamped" index="1"/>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MocapIndexTable" class="vtkMocapIndexTable" label="Motion Index Table">
+      <Documentation
+        short_help="A motion index as a table: a time column and one column per row name.">
+        The values of a motion index (angles, D) or of its derivative as a table, one row per
+        frame: time (s), then one column named after each index row (RightHand, LeftHand, ...),
+        so a Line Chart View or the spreadsheet shows the rows by name.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>A Motion Index or Motion Index Derivative output.</Documentation>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="Motion Capture"/>
+        <View type="XYChartView"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

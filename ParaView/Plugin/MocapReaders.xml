@@ -1,6 +1,8 @@
 <ServerManagerConfiguration>
   <!-- MocapVTK's take readers. Each reader proxy is a vtkMocapAnimatedTakeReader that runs one
-       MocapVTK reader (sub-proxy "Reader") and vtkMocapSkeleton (sub-proxy "Skeleton"), so a
+       MocapVTK reader (sub-proxy "Reader"), for a take without bones vtkMocapBodyJoints
+       (sub-proxy "BodyJoints", when UseBodyJoints is on and a body map recognises the take) and
+       vtkMocapSkeleton (sub-proxy "Skeleton"), so a
        take opened with File > Open plays as an animation: output 0 is the skeleton at the
        current time, output 1 the whole take (the input of the Motion Capture filters), output 2
        the analog channels (C3D, HDF5; empty for the other formats). -->
@@ -91,6 +93,15 @@
         <Documentation>Keep the bones with a missing end (default off: a bone whose end is
           missing at the current frame is left out, so a gap draws no line).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PointNames" command="SetPointNames" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also the joint names as point data JointName (default off: a string
+          point array makes Temporal Interpolator fail; the names are in field data JointNames,
+          indexed by point data JointIndex).</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+    <SourceProxy name="MocapBodyJointsCore" class="vtkMocapBodyJoints">
     </SourceProxy>
   </ProxyGroup>
 
@@ -119,12 +130,25 @@
           proxyname="MocapSkeletonCore"/>
         <ExposedProperties>
           <Property name="KeepMissingBones"/>
+          <Property name="PointNames" panel_visibility="advanced"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetBodyJoints">
+        <Proxy name="BodyJoints" proxygroup="mocap_internal_readers"
+          proxyname="MocapBodyJointsCore"/>
+      </SubProxy>
+      <IntVectorProperty name="UseBodyJoints" command="SetUseBodyJoints" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a take without bones (markers, sensors): show the body model's 15
+          joints with their bones (Body Joints, automatic body map) in the Skeleton output when
+          a body map recognises the take (default on); the Take output keeps the markers.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The take's frame times (s): StartTime + frame / FrameRate.
-        </Documentation>
+        <Documentation>The take's frame times (s): each frame's own time where the file keeps
+          one (FrameTimes), else StartTime + frame / FrameRate.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Skeleton" index="0"/>
       <OutputPort name="Take" index="1"/>
@@ -156,12 +180,25 @@
           proxyname="MocapSkeletonCore"/>
         <ExposedProperties>
           <Property name="KeepMissingBones"/>
+          <Property name="PointNames" panel_visibility="advanced"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetBodyJoints">
+        <Proxy name="BodyJoints" proxygroup="mocap_internal_readers"
+          proxyname="MocapBodyJointsCore"/>
+      </SubProxy>
+      <IntVectorProperty name="UseBodyJoints" command="SetUseBodyJoints" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a take without bones (markers, sensors): show the body model's 15
+          joints with their bones (Body Joints, automatic body map) in the Skeleton output when
+          a body map recognises the take (default on); the Take output keeps the markers.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The take's frame times (s): StartTime + frame / FrameRate.
-        </Documentation>
+        <Documentation>The take's frame times (s): each frame's own time where the file keeps
+          one (FrameTimes), else StartTime + frame / FrameRate.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Skeleton" index="0"/>
       <OutputPort name="Take" index="1"/>
@@ -193,12 +230,25 @@
           proxyname="MocapSkeletonCore"/>
         <ExposedProperties>
           <Property name="KeepMissingBones"/>
+          <Property name="PointNames" panel_visibility="advanced"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetBodyJoints">
+        <Proxy name="BodyJoints" proxygroup="mocap_internal_readers"
+          proxyname="MocapBodyJointsCore"/>
+      </SubProxy>
+      <IntVectorProperty name="UseBodyJoints" command="SetUseBodyJoints" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a take without bones (markers, sensors): show the body model's 15
+          joints with their bones (Body Joints, automatic body map) in the Skeleton output when
+          a body map recognises the take (default on); the Take output keeps the markers.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The take's frame times (s): StartTime + frame / FrameRate.
-        </Documentation>
+        <Documentation>The take's frame times (s): each frame's own time where the file keeps
+          one (FrameTimes), else StartTime + frame / FrameRate.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Skeleton" index="0"/>
       <OutputPort name="Take" index="1"/>
@@ -230,12 +280,25 @@
           proxyname="MocapSkeletonCore"/>
         <ExposedProperties>
           <Property name="KeepMissingBones"/>
+          <Property name="PointNames" panel_visibility="advanced"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetBodyJoints">
+        <Proxy name="BodyJoints" proxygroup="mocap_internal_readers"
+          proxyname="MocapBodyJointsCore"/>
+      </SubProxy>
+      <IntVectorProperty name="UseBodyJoints" command="SetUseBodyJoints" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a take without bones (markers, sensors): show the body model's 15
+          joints with their bones (Body Joints, automatic body map) in the Skeleton output when
+          a body map recognises the take (default on); the Take output keeps the markers.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The take's frame times (s): StartTime + frame / FrameRate.
-        </Documentation>
+        <Documentation>The take's frame times (s): each frame's own time where the file keeps
+          one (FrameTimes), else StartTime + frame / FrameRate.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Skeleton" index="0"/>
       <OutputPort name="Take" index="1"/>
@@ -267,12 +330,25 @@
           proxyname="MocapSkeletonCore"/>
         <ExposedProperties>
           <Property name="KeepMissingBones"/>
+          <Property name="PointNames" panel_visibility="advanced"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetBodyJoints">
+        <Proxy name="BodyJoints" proxygroup="mocap_internal_readers"
+          proxyname="MocapBodyJointsCore"/>
+      </SubProxy>
+      <IntVectorProperty name="UseBodyJoints" command="SetUseBodyJoints" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a take without bones (markers, sensors): show the body model's 15
+          joints with their bones (Body Joints, automatic body map) in the Skeleton output when
+          a body map recognises the take (default on); the Take output keeps the markers.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The take's frame times (s): StartTime + frame / FrameRate.
-        </Documentation>
+        <Documentation>The take's frame times (s): each frame's own time where the file keeps
+          one (FrameTimes), else StartTime + frame / FrameRate.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Skeleton" index="0"/>
       <OutputPort name="Take" index="1"/>
@@ -303,12 +379,25 @@
           proxyname="MocapSkeletonCore"/>
         <ExposedProperties>
           <Property name="KeepMissingBones"/>
+          <Property name="PointNames" panel_visibility="advanced"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetBodyJoints">
+        <Proxy name="BodyJoints" proxygroup="mocap_internal_readers"
+          proxyname="MocapBodyJointsCore"/>
+      </SubProxy>
+      <IntVectorProperty name="UseBodyJoints" command="SetUseBodyJoints" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a take without bones (markers, sensors): show the body model's 15
+          joints with their bones (Body Joints, automatic body map) in the Skeleton output when
+          a body map recognises the take (default on); the Take output keeps the markers.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The take's frame times (s): StartTime + frame / FrameRate.
-        </Documentation>
+        <Documentation>The take's frame times (s): each frame's own time where the file keeps
+          one (FrameTimes), else StartTime + frame / FrameRate.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Skeleton" index="0"/>
       <OutputPort name="Take" index="1"/>

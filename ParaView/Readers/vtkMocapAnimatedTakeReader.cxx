@@ -1,7 +1,11 @@
 #include "vtkMocapAnimatedTakeReader.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -23,10 +27,31 @@ vtkMocapAnimatedTakeReader::~vtkMocapAnimatedTakeReader()
 {
   this->SetReader(nullptr);
   this->SetSkeleton(nullptr);
+  this->SetBodyJoints(nullptr);
 }
 
 namespace
 {
+// Whether a take has a bone: a JointParents entry that is a joint.
+bool HasBones(vtkPolyData* take)
+{
+  auto* parents =
+    take ? vtkIntArray::SafeDownCast(take->GetFieldData()->GetAbstractArray("JointParents"))
+         : nullptr;
+  if (!parents)
+  {
+    return false;
+  }
+  for (vtkIdType j = 0; j < parents->GetNumberOfValues(); ++j)
+  {
+    if (parents->GetValue(j) >= 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Holds `value` in `member` with a reference; returns false when it was held already.
 bool Hold(vtkObject* owner, vtkAlgorithm*& member, vtkAlgorithm* value)
 {
@@ -64,6 +89,14 @@ void vtkMocapAnimatedTakeReader::SetSkeleton(vtkAlgorithm* skeleton)
   }
 }
 
+void vtkMocapAnimatedTakeReader::SetBodyJoints(vtkAlgorithm* bodyJoints)
+{
+  if (Hold(this, this->BodyJoints, bodyJoints))
+  {
+    this->Modified();
+  }
+}
+
 void vtkMocapAnimatedTakeReader::Connect()
 {
   if (this->Skeleton)
@@ -83,6 +116,10 @@ vtkMTimeType vtkMocapAnimatedTakeReader::GetMTime()
   if (this->Skeleton)
   {
     time = std::max(time, this->Skeleton->GetMTime());
+  }
+  if (this->BodyJoints)
+  {
+    time = std::max(time, this->BodyJoints->GetMTime());
   }
   return time;
 }
@@ -104,8 +141,36 @@ int vtkMocapAnimatedTakeReader::RequestInformation(
   // The file is read here, once (as a reader parses in RequestInformation), so that the
   // Skeleton can take the frame times from the take even where the Reader publishes no take
   // information keys; later time requests re-execute the Skeleton only.
-  if (!this->Reader->GetExecutive()->Update(0) ||
-    !this->Skeleton->GetExecutive()->UpdateInformation())
+  if (!this->Reader->GetExecutive()->Update(0))
+  {
+    return 0;
+  }
+  // Connections are set once each, to what they already are on a re-run: setting one anew
+  // would modify the Skeleton and so this reader on every request.
+  this->ShowsBodyJoints = false;
+  if (this->BodyJoints && this->UseBodyJoints &&
+    !HasBones(vtkPolyData::SafeDownCast(this->Reader->GetOutputDataObject(0))))
+  {
+    // A take without bones: the body model's joints when a body map recognises the take. Its
+    // error (no map fits) is expected here and not shown; the Skeleton then shows the take.
+    this->BodyJoints->SetInputConnection(this->Reader->GetOutputPort(0));
+    vtkNew<vtkCallbackCommand> quiet;
+    quiet->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
+    const unsigned long a = this->BodyJoints->AddObserver(vtkCommand::ErrorEvent, quiet);
+    const unsigned long b = this->BodyJoints->AddObserver(vtkCommand::WarningEvent, quiet);
+    vtkExecutive* executive = this->BodyJoints->GetExecutive();
+    const unsigned long c = executive->AddObserver(vtkCommand::ErrorEvent, quiet);
+    const int ok = executive->Update(0);
+    this->BodyJoints->RemoveObserver(a);
+    this->BodyJoints->RemoveObserver(b);
+    executive->RemoveObserver(c);
+    auto* joints = vtkPolyData::SafeDownCast(this->BodyJoints->GetOutputDataObject(0));
+    this->ShowsBodyJoints = ok && joints && joints->GetNumberOfPoints() > 0;
+  }
+  this->Skeleton->SetInputConnection(this->ShowsBodyJoints
+      ? this->BodyJoints->GetOutputPort(0)
+      : this->Reader->GetOutputPort(0));
+  if (!this->Skeleton->GetExecutive()->UpdateInformation())
   {
     return 0;
   }
@@ -169,4 +234,8 @@ void vtkMocapAnimatedTakeReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Reader: " << (this->Reader ? this->Reader->GetClassName() : "(none)") << "\n";
   os << indent << "Skeleton: " << (this->Skeleton ? this->Skeleton->GetClassName() : "(none)")
      << "\n";
+  os << indent << "BodyJoints: "
+     << (this->BodyJoints ? this->BodyJoints->GetClassName() : "(none)") << "\n";
+  os << indent << "UseBodyJoints: " << this->UseBodyJoints << "\n";
+  os << indent << "ShowsBodyJoints: " << this->ShowsBodyJoints << "\n";
 }

@@ -13,11 +13,17 @@
  *   default). Its output port 1, when it has one (C3D, HDF5: the analog channels), is output
  *   port 2 here.
  * - Skeleton: the take-at-a-time filter (a vtkMocapSkeleton; none by default).
+ * - BodyJoints: a take filter that gives a take without bones a skeleton (a
+ *   vtkMocapBodyJoints; none by default), and UseBodyJoints (default true). When both are set
+ *   and the Reader's take has no bones (every `JointParents` entry < 0: markers, sensors),
+ *   the Skeleton shows BodyJoints' output if that succeeds (a body map recognises the take);
+ *   otherwise (no map fits) the Skeleton shows the take itself, silently.
  *
  * Output:
  * - port 0: the skeleton at `UPDATE_TIME_STEP` (the Skeleton's output), with `TIME_STEPS` and
  *   `TIME_RANGE` published in RequestInformation;
- * - port 1: the whole take, as the Reader gives it (input for the whole-take filters);
+ * - port 1: the whole take, as the Reader gives it (input for the whole-take filters; a marker
+ *   take keeps its markers here);
  * - port 2: the Reader's output port 1 (a vtkTable of analog channels) when it has one,
  *   otherwise an empty table.
  *
@@ -50,6 +56,18 @@ public:
   vtkGetObjectMacro(Skeleton, vtkAlgorithm);
   ///@}
 
+  ///@{
+  /// The bones of a take without bones (vtkMocapBodyJoints) and whether to use it.
+  void SetBodyJoints(vtkAlgorithm* bodyJoints);
+  vtkGetObjectMacro(BodyJoints, vtkAlgorithm);
+  vtkSetMacro(UseBodyJoints, bool);
+  vtkGetMacro(UseBodyJoints, bool);
+  vtkBooleanMacro(UseBodyJoints, bool);
+  ///@}
+
+  /// Whether the Skeleton shows BodyJoints' output (after RequestInformation).
+  vtkGetMacro(ShowsBodyJoints, bool);
+
   /// Includes the Reader's and the Skeleton's modification times, so that changing one of
   /// their settings re-executes this reader.
   vtkMTimeType GetMTime() override;
@@ -67,6 +85,9 @@ protected:
 
   vtkAlgorithm* Reader = nullptr;
   vtkAlgorithm* Skeleton = nullptr;
+  vtkAlgorithm* BodyJoints = nullptr;
+  bool UseBodyJoints = true;
+  bool ShowsBodyJoints = false;
 
 private:
   vtkMocapAnimatedTakeReader(const vtkMocapAnimatedTakeReader&) = delete;

@@ -42,3 +42,13 @@ mocap_add_paraview_test(TestMocapPluginProxies)
 mocap_add_paraview_test(TestMocapBVHTake)
 mocap_add_paraview_test(TestMocapC3DTake)
 mocap_add_paraview_test(TestMocapReadersCorpus)
+# The HDF5 reader needs a .h5 take (the corpus has none): the BVH sample through mocap-convert.
+set(mocap_paraview_h5 "${CMAKE_BINARY_DIR}/Testing/ParaView/01_01.h5")
+add_test(NAME ParaView.MakeHDF5Take
+  COMMAND "$<TARGET_FILE:mocap-convert>"
+    "${CMAKE_SOURCE_DIR}/Data/01_01.bvh" "${mocap_paraview_h5}")
+set_tests_properties(ParaView.MakeHDF5Take PROPERTIES
+  LABELS paraview FIXTURES_SETUP mocap_paraview_h5)
+mocap_add_paraview_test(TestMocapKinematicsProxies "${mocap_paraview_h5}")
+set_tests_properties(ParaView.TestMocapKinematicsProxies PROPERTIES
+  FIXTURES_REQUIRED mocap_paraview_h5)

@@ -103,6 +103,53 @@ class MocapEditor(unittest.TestCase):
             self.assertAlmostEqual(float(rb[1 + 100][column]), float(ra[1 + 100][column]),
                                    places=3)
 
+    def info(self, path):
+        r = subprocess.run([os.path.join(BIN, "mocap-info"), path], capture_output=True,
+                           text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r.stdout
+
+    def test_fill_the_selection_then_undo(self):
+        # Drag 5 s to 6 s (frames 600 to 719 at the strip's pixels), f, save as .h5 (keeps
+        # Valid); then the same with z before the save.
+        filled = os.path.join(self.dir, "filled.h5")
+        r = self.run_editor(drag(5.0, 6.0) + [key("f"), key("s")], "-o", filled)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("edits 1, saves 1, frames 2752", r.stdout, r.stdout + r.stderr)
+        said = [line for line in r.stderr.splitlines() if line.startswith("mocap-editor: fill ")]
+        self.assertEqual(len(said), 1, r.stderr)
+        first, end = (int(v) for v in said[0].split()[-1].split(":"))
+        self.assertTrue(abs(first - 600) <= 4 and abs(end - 720) <= 4, said[0])
+        # Every joint of every selected frame is re-interpolated: Valid 2, nothing else.
+        self.assertIn("filled samples   %d " % ((end - first) * 38), self.info(filled))
+        a = os.path.join(self.dir, "a.csv")
+        b = os.path.join(self.dir, "b.csv")
+        for src, dst in ((SAMPLE, a), (filled, b)):
+            c = subprocess.run([os.path.join(BIN, "mocap-convert"), src, dst],
+                               capture_output=True, text=True)
+            self.assertEqual(c.returncode, 0, c.stderr)
+        ra, rb = rows(a), rows(b)
+        self.assertEqual(len(ra), len(rb))
+        for f in (0, first - 1, end, 2751):  # outside the selection: the input's numbers
+            self.assertEqual(
+                [round(float(x), 6) for x in ra[1 + f][2:]],
+                [round(float(x), 6) for x in rb[1 + f][2:]], f)
+        # Inside, the hands (mid-hop swing) are not the input's any more.
+        middle = (first + end) // 2
+        changed = sum(1 for x, y in zip(ra[1 + middle][2:], rb[1 + middle][2:])
+                      if abs(float(x) - float(y)) > 1e-3)
+        self.assertGreater(changed, 10)
+        undone = os.path.join(self.dir, "undone.h5")
+        r = self.run_editor(drag(5.0, 6.0) + [key("f"), key("z"), key("s")], "-o", undone)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("edits 0, saves 1, frames 2752", r.stdout, r.stdout + r.stderr)
+        self.assertIn("filled samples   0 ", self.info(undone))
+
+    def test_help_lists_the_fill_key(self):
+        r = subprocess.run([EDITOR, "--help"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("fill the selection", r.stdout)
+
     def test_never_saves_over_the_input(self):
         r = subprocess.run([EDITOR, SAMPLE, "-o", SAMPLE, "--play", "/dev/null"],
                            capture_output=True, text=True, env=self.env, timeout=300)

@@ -19,9 +19,11 @@ PYTHON = {  # proxy -> its function in paraview.simple (from the label)
     "MocapExtractFrames": "ExtractFrames", "MocapRemoveFrames": "RemoveFrames",
     "MocapInsertTake": "InsertTake", "MocapConcatenateTakes": "ConcatenateTakes",
     "MocapResample": "ResampleTake", "MocapGapFill": "GapFill",
+    "MocapBodyJoints": "BodyJoints", "MocapJointAngles": "JointAngles",
+    "MocapJointLimits": "JointLimits", "MocapIndexTable": "MotionIndexTable",
 }
 FILTERS = {  # proxy -> {property: default}
-    "MocapSkeleton": {"KeepMissingBones": 0},
+    "MocapSkeleton": {"KeepMissingBones": 0, "PointNames": 0},
     "MocapTrajectories": {"Joints": "", "StartTime": 0.0, "EndTime": -1.0},
     "MocapMotionIndex": {"PlaneNormal": "X", "Rows": "", "BodyMap": "auto"},
     "MocapIndexDerivative": {"Mode": "PaperColour", "SmoothingWindow": 0.125,
@@ -37,6 +39,10 @@ FILTERS = {  # proxy -> {property: default}
     "MocapResample": {"FrameRate": 60.0},
     "MocapGapFill": {"Method": "Auto", "AlphaMode": "Auto", "Alpha": 5.0, "MaxGap": 0,
                      "RestoreSegmentLengths": 1, "CorrectOrientations": 1},
+    "MocapBodyJoints": {"BodyMap": "auto"},
+    "MocapJointAngles": {"Source": "Auto"},
+    "MocapJointLimits": {"LimitsFile": ""},
+    "MocapIndexTable": {},
 }
 
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
@@ -53,6 +59,9 @@ for name, extensions in READERS.items():
     check(proxy.GetNumberOfOutputPorts() == 3 and
           [proxy.GetOutputPortName(i) for i in range(3)] == ["Skeleton", "Take", "Analog"],
           "%s has the outputs Skeleton, Take, Analog" % name)
+    py = servermanager._getPyProxy(proxy)
+    check(py.GetPropertyValue("UseBodyJoints") == 1 and py.GetPropertyValue("PointNames") == 0,
+          "%s: UseBodyJoints defaults to on, PointNames to off" % name)
 
 for name, defaults in FILTERS.items():
     prototype = pxm.GetPrototypeProxy("filters", name)

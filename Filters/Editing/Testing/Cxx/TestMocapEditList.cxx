@@ -452,3 +452,37 @@ TEST(MocapEditList, BadEditsSayWhyAndChangeNothing)
     << list->GetLastError();
   EXPECT_EQ(list->GetNumberOfSteps(), 0);
 }
+
+TEST(MocapEditList, FillReinterpolatesTheRangeAndUndoes)
+{
+  MOCAP_CORPUS_FILE_OR_SKIP(bvh, "assimp-BVH/01_01.bvh");
+  auto take = ReadBVH(bvh);
+  vtkNew<vtkMocapEditList> list;
+  ASSERT_TRUE(list->SetSource(take));
+  ASSERT_TRUE(list->Fill("600:720")) << list->GetLastError();
+  vtkPolyData* filled = list->GetOutput();
+  const long long F = vtkMocapTake::GetNumberOfFrames(take);
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(filled), F);
+  // Outside the range: the take's bytes; inside: every joint Valid 2 and moved.
+  EXPECT_TRUE(SameFrames(take, 0, filled, 0, 600));
+  EXPECT_TRUE(SameFrames(take, 720, filled, 720, F - 720));
+  const int J = vtkMocapTake::GetNumberOfJoints(take);
+  vtkDataArray* valid = filled->GetPointData()->GetArray("Valid");
+  vtkIdType twos = 0;
+  for (vtkIdType i = 0; i < valid->GetNumberOfTuples(); ++i)
+  {
+    twos += valid->GetTuple1(i) == 2 ? 1 : 0;
+  }
+  EXPECT_EQ(twos, 120 * J);
+  double a[3], b[3];
+  take->GetPoint(660 * J + 20, a); // a hand-side joint mid-range
+  filled->GetPoint(660 * J + 20, b);
+  EXPECT_GT(std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]), 1e-6);
+  EXPECT_EQ(list->GetStepText(0), "fill 600:720");
+  EXPECT_NE(list->ToText().find("fill 600:720"), std::string::npos);
+  ASSERT_TRUE(list->Undo());
+  EXPECT_EQ(list->GetOutput(), take.GetPointer());
+  EXPECT_FALSE(list->Fill("0:10"));
+  EXPECT_NE(list->GetLastError().find("a frame before and after"), std::string::npos)
+    << list->GetLastError();
+}
