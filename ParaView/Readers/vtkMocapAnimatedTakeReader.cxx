@@ -1,5 +1,6 @@
 #include "vtkMocapAnimatedTakeReader.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
@@ -93,15 +94,21 @@ void vtkMocapAnimatedTakeReader::SetBodyJoints(vtkAlgorithm* bodyJoints)
 {
   if (Hold(this, this->BodyJoints, bodyJoints))
   {
-    this->Modified();
+    this->Connect();
   }
 }
 
 void vtkMocapAnimatedTakeReader::Connect()
 {
+  // ParaView updates the sub-proxies' pipeline information by themselves: each has an input.
+  vtkAlgorithmOutput* take = this->Reader ? this->Reader->GetOutputPort(0) : nullptr;
   if (this->Skeleton)
   {
-    this->Skeleton->SetInputConnection(this->Reader ? this->Reader->GetOutputPort(0) : nullptr);
+    this->Skeleton->SetInputConnection(take);
+  }
+  if (this->BodyJoints)
+  {
+    this->BodyJoints->SetInputConnection(take);
   }
   this->Modified();
 }
