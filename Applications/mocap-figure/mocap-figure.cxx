@@ -29,16 +29,20 @@
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <glob.h>
 #include <set>
 #include <sstream>
+#include <string>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace
 {
@@ -178,9 +182,98 @@ void MakeFigure(const std::string& input, const std::string& output, const Job& 
   }
 }
 
-// The video: the skeleton over time above the index strip with a moving cursor.
+// ffmpeg as a child process that reads raw frames on its standard input. No shell: the file
+// name is one argument, whatever characters it holds.
+class FFmpegPipe
+{
+public:
+  FFmpegPipe() = default;
+  FFmpegPipe(const FFmpegPipe&) = delete;
+  FFmpegPipe& operator=(const FFmpegPipe&) = delete;
+  ~FFmpegPipe() { this->Finish(); }
+
+  bool Start(const std::vector<std::string>& args)
+  {
+    int fds[2];
+    if (::pipe(fds) != 0)
+    {
+      return false;
+    }
+    std::vector<char*> argv;
+    for (const std::string& a : args)
+    {
+      argv.push_back(const_cast<char*>(a.c_str()));
+    }
+    argv.push_back(nullptr);
+    this->Pid = ::fork();
+    if (this->Pid == 0)
+    {
+      ::dup2(fds[0], STDIN_FILENO);
+      ::close(fds[0]);
+      ::close(fds[1]);
+      ::execvp(argv[0], argv.data());
+      ::_exit(127);
+    }
+    ::close(fds[0]);
+    if (this->Pid < 0)
+    {
+      ::close(fds[1]);
+      return false;
+    }
+    this->Fd = fds[1];
+    // A failing ffmpeg must not end this process with SIGPIPE: the write says so.
+    std::signal(SIGPIPE, SIG_IGN);
+    return true;
+  }
+
+  bool Write(const unsigned char* data, std::size_t bytes)
+  {
+    while (bytes > 0 && this->Fd >= 0)
+    {
+      const ssize_t n = ::write(this->Fd, data, bytes);
+      if (n < 0 && errno == EINTR)
+      {
+        continue;
+      }
+      if (n <= 0)
+      {
+        return false;
+      }
+      data += n;
+      bytes -= static_cast<std::size_t>(n);
+    }
+    return this->Fd >= 0;
+  }
+
+  // Close its input and wait: true when ffmpeg exited with status 0.
+  bool Finish()
+  {
+    if (this->Fd >= 0)
+    {
+      ::close(this->Fd);
+      this->Fd = -1;
+    }
+    if (this->Pid <= 0)
+    {
+      return false;
+    }
+    int status = 0;
+    while (::waitpid(this->Pid, &status, 0) < 0 && errno == EINTR)
+    {
+    }
+    this->Pid = -1;
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+
+private:
+  pid_t Pid = -1;
+  int Fd = -1;
+};
+
+// The video: the skeleton over time above the index strip with a moving cursor. Encoder
+// "auto" (ffmpeg when on PATH, else Ogg Theora), "ffmpeg" or "theora".
 void MakeVideo(const std::string& input, std::string output, const Job& job, double fps,
-  int width, int height)
+  int width, int height, const std::string& encoder)
 {
   const mocap::app::LoadedTake loaded = Load(input, job);
   vtkPolyData* take = loaded.Take;
@@ -191,15 +284,20 @@ void MakeVideo(const std::string& input, std::string output, const Job& job, dou
   {
     throw InputError(input + ": the take has no frames or no frame rate");
   }
-  const bool ffmpeg = mocap::app::OnPath("ffmpeg");
-  const std::string ext = mocap::app::Extension(output);
+  const bool onPath = mocap::app::OnPath("ffmpeg");
+  if (encoder == "ffmpeg" && !onPath)
+  {
+    throw InputError("--video-encoder ffmpeg: ffmpeg is not installed (apt-get install ffmpeg)");
+  }
+  const bool ffmpeg = encoder == "ffmpeg" || (encoder == "auto" && onPath);
+  std::string ext = mocap::app::Extension(output);
   if (!ffmpeg && ext != "ogv" && ext != "ogg")
   {
     const std::size_t dot = output.rfind('.');
     output = (dot == std::string::npos ? output : output.substr(0, dot)) + ".ogv";
-    std::fprintf(stderr,
-      "mocap-figure: ffmpeg is not installed (apt-get install ffmpeg): writing Ogg Theora "
-      "to %s\n",
+    ext = "ogv";
+    std::fprintf(stderr, "mocap-figure: %s: writing Ogg Theora to %s\n",
+      onPath ? "--video-encoder theora" : "ffmpeg is not installed (apt-get install ffmpeg)",
       output.c_str());
   }
   // Width and height even, as video encoders want.
@@ -263,17 +361,20 @@ void MakeVideo(const std::string& input, std::string output, const Job& job, dou
   grab->ReadFrontBufferOff();
   const std::string temporary = output + ".tmp-" + std::to_string(::getpid()) + "." +
     mocap::app::Extension(output);
-  FILE* pipe = nullptr;
+  FFmpegPipe pipe;
   vtkNew<vtkOggTheoraWriter> ogg;
   if (ffmpeg)
   {
-    std::ostringstream command;
-    command << "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x"
-            << height << " -r " << fps << " -i - -vf vflip -pix_fmt yuv420p -f "
-            << (ext == "ogv" || ext == "ogg" ? "ogg" : (ext == "webm" ? "webm" : "mp4"))
-            << " '" << temporary << "'";
-    pipe = ::popen(command.str().c_str(), "w");
-    if (!pipe)
+    std::ostringstream size, rate;
+    size << width << "x" << height;
+    rate << fps;
+    const std::string container =
+      ext == "ogv" || ext == "ogg" ? "ogg" : (ext == "webm" ? "webm" : "mp4");
+    // H.264 in MP4 (libx264 is Debian's default), Theora in Ogg, VP9 in WebM; yuv420p so
+    // that every player shows it. VTK's image rows run bottom to top: vflip.
+    if (!pipe.Start({ "ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo",
+          "-pix_fmt", "rgb24", "-s", size.str(), "-r", rate.str(), "-i", "pipe:0", "-vf",
+          "vflip", "-pix_fmt", "yuv420p", "-f", container, temporary }))
     {
       throw InputError("cannot start ffmpeg");
     }
@@ -302,12 +403,13 @@ void MakeVideo(const std::string& input, std::string output, const Job& job, dou
     window->Render();
     grab->Modified();
     grab->Update();
-    if (pipe)
+    if (ffmpeg)
     {
-      auto* pixels = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+      auto* pixels =
+        vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
       const std::size_t bytes = static_cast<std::size_t>(width) * height * 3;
       failed = !pixels || static_cast<std::size_t>(pixels->GetNumberOfValues()) != bytes ||
-        std::fwrite(pixels->GetPointer(0), 1, bytes, pipe) != bytes;
+        !pipe.Write(pixels->GetPointer(0), bytes);
     }
     else
     {
@@ -323,9 +425,9 @@ void MakeVideo(const std::string& input, std::string output, const Job& job, dou
     progress->Execute(nullptr, vtkCommand::ProgressEvent, &fraction);
   }
   progress->Finish();
-  if (pipe)
+  if (ffmpeg)
   {
-    failed = ::pclose(pipe) != 0 || failed;
+    failed = !pipe.Finish() || failed;
   }
   else if (started)
   {
@@ -446,7 +548,7 @@ int main(int argc, char** argv)
   std::vector<std::string> inputs;
   std::string output, parts = "index,velocity,acceleration,poses,angles", size = "1600x900";
   std::string camera = "auto", plane = "x", poseTimes, format = "png", video;
-  std::string videoSize = "1280x720";
+  std::string videoSize = "1280x720", videoEncoder = "auto";
   double fps = 30.0;
   Job job;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -478,6 +580,9 @@ int main(int argc, char** argv)
   cli.add_option("--fps", fps, "video frames per second (default 30)")
     ->check(CLI::Range(1.0, 240.0));
   cli.add_option("--video-size", videoSize, "video size, WIDTHxHEIGHT (default 1280x720)");
+  cli.add_option("--video-encoder", videoEncoder,
+    "auto (default: ffmpeg when installed, else Ogg Theora through VTK), ffmpeg or theora")
+    ->check(CLI::IsMember({ "auto", "ffmpeg", "theora" }));
   cli.add_option("--units", job.Read.LengthUnit, "convert lengths to this unit (mm, cm, m)");
   cli.add_option("--file-units", job.Read.FileUnits,
     "the length unit of a BVH file, which does not record it (mm, cm, m, in, ft)");
@@ -552,6 +657,10 @@ int main(int argc, char** argv)
     {
       throw UsageError("--video takes one input");
     }
+    if (!video.empty() && videoEncoder == "ffmpeg" && !mocap::app::OnPath("ffmpeg"))
+    {
+      throw InputError("--video-encoder ffmpeg: ffmpeg is not installed (apt-get install ffmpeg)");
+    }
     // Before any render window exists: VTK aborts the process without a display.
     const std::string display = mocap::app::EnsureDisplay(
       true, std::max(job.Figure.Width, videoWidth), std::max(job.Figure.Height, videoHeight));
@@ -562,7 +671,7 @@ int main(int argc, char** argv)
     const int failures = MakeFigures(work, job, jobs);
     if (!video.empty())
     {
-      MakeVideo(files.front(), video, job, fps, videoWidth, videoHeight);
+      MakeVideo(files.front(), video, job, fps, videoWidth, videoHeight, videoEncoder);
     }
     if (failures > 0)
     {

@@ -1,6 +1,7 @@
 """End-to-end tests of mocap-figure: a figure with no display, no Xvfb, bad input and usage,
 several inputs, SVG, and a video."""
 import os
+import shutil
 import struct
 import subprocess
 import tempfile
@@ -94,20 +95,63 @@ class MocapFigure(unittest.TestCase):
         self.assertIn("time (s)", svg)
         self.assertIn("RightKnee", svg)
 
-    def test_video(self):
+    def video_frame(self, video, second):
+        """The frame of `video` at `second` as a PNG (ffmpeg), or None without ffmpeg."""
+        if not shutil.which("ffmpeg"):
+            return None
+        png = os.path.join(self.dir, os.path.basename(video) + ".png")
+        r = subprocess.run(["ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-ss", str(second),
+                            "-i", video, "-frames:v", "1", png], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return png
+
+    def test_video_theora_always(self):
+        # VTK's own Ogg Theora writer, chosen even where ffmpeg is installed.
         out = os.path.join(self.dir, "take.mp4")
         r = run([SAMPLE, "-o", os.path.join(self.dir, "v.png"), "--size", "640x360",
-                 "--video", out, "--fps", "2", "--video-size", "320x240"])
+                 "--video", out, "--fps", "2", "--video-size", "320x240",
+                 "--video-encoder", "theora"])
         self.assertEqual(r.returncode, 0, r.stderr)
-        if os.path.exists(out):  # ffmpeg installed
-            with open(out, "rb") as f:
-                self.assertEqual(f.read(12)[4:8], b"ftyp")
-        else:
-            ogv = os.path.join(self.dir, "take.ogv")
-            with open(ogv, "rb") as f:
-                self.assertEqual(f.read(4), b"OggS")
-            self.assertGreater(os.path.getsize(ogv), 10000)
+        self.assertFalse(os.path.exists(out))
+        ogv = os.path.join(self.dir, "take.ogv")
+        self.assertIn("writing Ogg Theora to " + ogv, r.stderr)
+        with open(ogv, "rb") as f:
+            head = f.read(64)
+        self.assertEqual(head[:4], b"OggS")
+        self.assertIn(b"\x80theora", head)  # the Theora identification header
+        self.assertGreater(os.path.getsize(ogv), 10000)
+        # 22.9 s at 2 fps: 47 frames (ffmpeg, where installed, counts them and shows one).
+        frame = self.video_frame(ogv, 5)
+        if frame:
+            self.assertEqual(png_size(frame), (320, 240))
+        self.assertIn("(47 frames at 2 fps, 320x240)", r.stderr)
 
+    @unittest.skipUnless(shutil.which("ffmpeg"), "ffmpeg is not installed")
+    def test_video_through_ffmpeg(self):
+        out = os.path.join(self.dir, "it's a take.mp4")  # a quote: no shell in between
+        r = run([SAMPLE, "-o", os.path.join(self.dir, "v.png"), "--size", "640x360",
+                 "--video", out, "--fps", "4", "--video-size", "320x240",
+                 "--video-encoder", "ffmpeg"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(12)[4:8], b"ftyp")
+        probe = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0",
+                                "-count_frames", "-show_entries",
+                                "stream=codec_name,width,height,nb_read_frames",
+                                "-of", "csv=p=0", out], capture_output=True, text=True)
+        self.assertEqual(probe.returncode, 0, probe.stderr)
+        # 22.925 s at 4 fps: round(22.925 x 4) + 1 = 93 frames, at k / 4 s.
+        self.assertEqual(probe.stdout.strip(), "h264,320,240,93")
+        self.assertEqual(png_size(self.video_frame(out, 5)), (320, 240))
+
+    def test_video_encoder_ffmpeg_without_ffmpeg(self):
+        # Said before anything is drawn, so no figure either.
+        r = run([SAMPLE, "-o", os.path.join(self.dir, "v.png"), "--video",
+                 os.path.join(self.dir, "v.mp4"), "--video-encoder", "ffmpeg"],
+                env={"PATH": "/nonexistent"})
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "v.png")))
+        self.assertIn("ffmpeg is not installed (apt-get install ffmpeg)", r.stderr)
 
 if __name__ == "__main__":
     unittest.main()
