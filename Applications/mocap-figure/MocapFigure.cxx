@@ -1,6 +1,7 @@
 #include "MocapFigure.h"
 
 #include "vtkMocapAngleChart.h"
+#include "vtkMocapBodyJoints.h"
 #include "vtkMocapBodyMap.h"
 #include "vtkMocapIndexChart.h"
 #include "vtkMocapIndexDerivative.h"
@@ -11,18 +12,25 @@
 #include "vtkMocapTimeMarks.h"
 
 #include "vtkAxis.h"
+#include "vtkCallbackCommand.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkChartLegend.h"
 #include "vtkColorLegend.h"
 #include "vtkContextActor.h"
 #include "vtkContextScene.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMocapStripPlot.h"
 #include "vtkNew.h"
 #include "vtkPen.h"
+#include "vtkPointData.h"
 #include "vtkPlot.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
@@ -124,6 +132,64 @@ vtkSmartPointer<vtkTextActor> Text(const std::string& s, double size, const doub
   return text;
 }
 } // namespace
+
+vtkSmartPointer<vtkPolyData> SkeletonTake(
+  vtkPolyData* take, const std::string& bodyMapFile, std::string& note)
+{
+  note.clear();
+  auto* parents =
+    vtkIntArray::SafeDownCast(take->GetFieldData()->GetAbstractArray("JointParents"));
+  for (vtkIdType j = 0; parents && j < parents->GetNumberOfValues(); ++j)
+  {
+    if (parents->GetValue(j) >= 0)
+    {
+      return take;
+    }
+  }
+  vtkNew<vtkMocapBodyMap> map;
+  if (!bodyMapFile.empty() && !map->ReadJSONFile(bodyMapFile.c_str()))
+  {
+    return take;
+  }
+  vtkNew<vtkMocapBodyJoints> body;
+  body->SetInputData(take);
+  body->SetBodyMap(map);
+  // No map fits: expected for many marker sets, and the index already says which rows miss.
+  vtkNew<vtkCallbackCommand> quiet;
+  quiet->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
+  body->AddObserver(vtkCommand::ErrorEvent, quiet);
+  body->AddObserver(vtkCommand::WarningEvent, quiet);
+  body->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  if (!body->GetExecutive()->Update() || body->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    return take;
+  }
+  // Valid 2 there means "computed from the markers" (every joint centre), not a filled gap:
+  // drawn as measured, so the magenta of filled samples keeps its meaning.
+  auto joints = vtkSmartPointer<vtkPolyData>::New();
+  joints->ShallowCopy(body->GetOutput());
+  if (vtkDataArray* valid = joints->GetPointData()->GetArray("Valid"))
+  {
+    vtkSmartPointer<vtkDataArray> shown;
+    shown.TakeReference(valid->NewInstance());
+    shown->DeepCopy(valid);
+    for (vtkIdType i = 0; i < shown->GetNumberOfTuples(); ++i)
+    {
+      if (shown->GetTuple1(i) == 2)
+      {
+        shown->SetTuple1(i, 1);
+      }
+    }
+    joints->GetPointData()->RemoveArray("Valid");
+    joints->GetPointData()->SetScalars(shown);
+  }
+  auto* name =
+    vtkStringArray::SafeDownCast(joints->GetFieldData()->GetAbstractArray("BodyMap"));
+  note = std::string("poses: the body model's joints and bones (") +
+    (name && name->GetNumberOfValues() > 0 ? name->GetValue(0) + " map" : "body map") +
+    "), not the markers";
+  return joints;
+}
 
 std::string Figure::Build(vtkPolyData* take, const std::string& title, const Options& options)
 {
@@ -230,7 +296,12 @@ std::string Figure::Build(vtkPolyData* take, const std::string& title, const Opt
     if (p.Name == "poses")
     {
       auto poses = vtkSmartPointer<vtkMocapKeyPoseView>::New();
-      poses->SetTake(take);
+      std::string note;
+      poses->SetTake(SkeletonTake(take, options.BodyMapFile, note));
+      if (!note.empty())
+      {
+        in.Notes.push_back(note);
+      }
       poses->SetCameraPreset(options.Camera);
       poses->SetLabelFontSize(static_cast<int>(std::lround(13 * s)));
       if (!options.PoseTimes.empty())

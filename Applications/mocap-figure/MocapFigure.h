@@ -42,6 +42,15 @@ struct Options
 /// The parts a figure can have, for help texts and checks.
 const std::vector<std::string>& PartNames();
 
+/**
+ * The take to draw as a skeleton: `take` itself when it has bones (a `JointParents` entry that
+ * is a joint); for a marker or sensor take, the body model's 15 joints with their bones
+ * (vtkMocapBodyJoints with the body map of `bodyMapFile`, "" for the built-in choice) when a
+ * map recognises it, and then `note` says so; otherwise `take` (its points without bones).
+ */
+vtkSmartPointer<vtkPolyData> SkeletonTake(
+  vtkPolyData* take, const std::string& bodyMapFile, std::string& note);
+
 class Figure
 {
 public:

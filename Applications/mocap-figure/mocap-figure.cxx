@@ -323,10 +323,13 @@ void MakeVideo(const std::string& input, std::string output, const Job& job, dou
   const double split = withStrip ? 0.34 : 0.0;
   scene3d->SetViewport(0, split, 1, 1);
   window->AddRenderer(scene3d);
+  std::string note;
+  const vtkSmartPointer<vtkPolyData> body =
+    mocap::figure::SkeletonTake(take, job.Figure.BodyMapFile, note);
   vtkNew<vtkMocapSkeleton> skeleton;
-  skeleton->SetInputData(take);
+  skeleton->SetInputData(body);
   vtkNew<vtkMocapSkeletonView> view;
-  view->FitToTake(take);
+  view->FitToTake(body);
   view->AddToRenderer(scene3d);
   vtkNew<vtkTextActor> clock;
   clock->GetTextProperty()->SetFontSize(18);
@@ -395,7 +398,7 @@ void MakeVideo(const std::string& input, std::string output, const Job& job, dou
     skeleton->UpdateTimeStep(t);
     view->SetSkeleton(skeleton->GetOutput());
     view->Update();
-    view->PlaceCamera(scene3d, job.Figure.Camera, take);
+    view->PlaceCamera(scene3d, job.Figure.Camera, body);
     char text[64];
     std::snprintf(text, sizeof(text), "t = %.2f s", t);
     clock->SetInput(text);

@@ -95,6 +95,16 @@ class MocapFigure(unittest.TestCase):
         self.assertIn("time (s)", svg)
         self.assertIn("RightKnee", svg)
 
+    @unittest.skipUnless(DATA and os.path.isfile(os.path.join(
+        DATA, "c3d.org/sample_00/Motion Analysis Corporation/Walk1.c3d")), "no corpus")
+    def test_marker_take_poses_get_the_body_models_bones(self):
+        walk = os.path.join(DATA, "c3d.org/sample_00/Motion Analysis Corporation/Walk1.c3d")
+        out = os.path.join(self.dir, "walk.png")
+        r = run([walk, "-o", out, "--parts", "poses", "--size", "800x300"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("poses: the body model's joints and bones (helen-hayes map)", r.stderr)
+        self.assertEqual(png_size(out), (800, 300))
+
     def video_frame(self, video, second):
         """The frame of `video` at `second` as a PNG (ffmpeg), or None without ffmpeg."""
         if not shutil.which("ffmpeg"):
