@@ -13,6 +13,9 @@ check = t.check
 reader = simple.OpenDataFile(path)
 check(reader is not None and reader.GetXMLName() == "MocapC3DReader",
       "File > Open picks the MocapVTK C3D reader for .c3d")
+# The markers themselves (a body map now knows this set: with UseBodyJoints on, the Skeleton
+# output would be the body model's 15 joints; TestMocapReadersCorpus checks that side).
+reader.UseBodyJoints = 0
 steps = list(reader.TimestepValues)
 check(len(steps) == 450 and t.close([steps[0], steps[-1]], [0.0, 449 / 50], 1e-9),
       "450 time steps from 0 to 8.98 s (got %d, %r .. %r)" % (len(steps), steps[0], steps[-1]))
