@@ -19,6 +19,8 @@ std::string ProjectDataFile(const std::string& relative);
 std::string TemporaryFile(const std::string& name);
 /// Write `content` to a temporary file and return its path.
 std::string WriteTemporaryFile(const std::string& name, const std::string& content);
+/// Pearson's correlation of two series of the same length (for curves checked by shape).
+double Correlation(const std::vector<double>& a, const std::vector<double>& b);
 
 /**
  * While one of these lives, VTK errors and warnings are collected instead of failing the test.

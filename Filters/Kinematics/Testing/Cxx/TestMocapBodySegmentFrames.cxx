@@ -183,28 +183,27 @@ TEST(MocapBodySegmentFrames, PlugInGaitBodyRouteAgreesWithVicon)
   {
     const int vicon = read.View.JointIndex(p.first);
     ASSERT_GE(vicon, 0) << p.first;
-    double n = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+    std::vector<double> ours, theirs;
     for (vtkIdType f = 0; f < read.View.Frames(); ++f)
     {
-      const double ours = angles[static_cast<std::size_t>(f * k::JointCount +
-                                                          static_cast<int>(p.second))]
-                            .Flexion;
-      if (!read.View.Valid(f, vicon) || !std::isfinite(ours))
+      const double v = angles[static_cast<std::size_t>(f * k::JointCount +
+                                                       static_cast<int>(p.second))]
+                         .Flexion;
+      if (read.View.Valid(f, vicon) && std::isfinite(v))
       {
-        continue;
+        ours.push_back(v);
+        theirs.push_back(read.View.Position(f, vicon).x());
       }
-      const double theirs = read.View.Position(f, vicon).x();
-      n += 1;
-      sa += ours;
-      sb += theirs;
-      saa += ours * ours;
-      sbb += theirs * theirs;
-      sab += ours * theirs;
     }
-    ASSERT_GT(n, 100) << p.first;
-    const double r = (sab - sa * sb / n) / std::sqrt((saa - sa * sa / n) * (sbb - sb * sb / n));
+    ASSERT_GT(ours.size(), 100u) << p.first;
+    double offset = 0;
+    for (std::size_t i = 0; i < ours.size(); ++i)
+    {
+      offset += (ours[i] - theirs[i]) / static_cast<double>(ours.size());
+    }
+    const double r = mocap::testing::Correlation(ours, theirs);
     std::cout << k::JointName(p.second) << ".flexion (body model) vs Vicon " << p.first
-              << ": r = " << r << ", mean offset " << (sa - sb) / n << " deg over " << n
+              << ": r = " << r << ", mean offset " << offset << " deg over " << ours.size()
               << " frames\n";
     EXPECT_GT(r, 0.95) << p.first;
   }

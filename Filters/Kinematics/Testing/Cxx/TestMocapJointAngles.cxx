@@ -36,25 +36,6 @@ Eigen::Matrix3d About(const Eigen::Vector3d& axis, double degrees)
 {
   return Eigen::AngleAxisd(degrees * Deg, axis.normalized()).toRotationMatrix();
 }
-
-double Correlation(const std::vector<double>& a, const std::vector<double>& b)
-{
-  const double n = static_cast<double>(a.size());
-  double ma = 0, mb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    ma += a[i] / n;
-    mb += b[i] / n;
-  }
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    sab += (a[i] - ma) * (b[i] - mb);
-    saa += (a[i] - ma) * (a[i] - ma);
-    sbb += (b[i] - mb) * (b[i] - mb);
-  }
-  return sab / std::sqrt(saa * sbb);
-}
 } // namespace
 
 TEST(MocapJointAngles, CardanRoundTrip)
@@ -154,7 +135,7 @@ TEST(vtkMocapJointAngles, BVHKneeFollowsTheFilesLocalRotation)
     file.push_back(bend);
     worst = std::max(worst, std::abs(std::abs(flexion) - bend));
   }
-  EXPECT_GT(Correlation(ours, file), 0.99);
+  EXPECT_GT(mocap::testing::Correlation(ours, file), 0.99);
   EXPECT_LT(worst, 10.0);
 }
 
@@ -195,7 +176,7 @@ TEST(vtkMocapJointAngles, PlugInGaitFlexionAgreesWithVicon)
     {
       offset += (ours[i] - theirs[i]) / static_cast<double>(ours.size());
     }
-    const double r = Correlation(ours, theirs);
+    const double r = mocap::testing::Correlation(ours, theirs);
     std::cout << pairs[p][1] << " vs Vicon " << pairs[p][0] << ": r = " << r
               << ", mean offset (ours - Vicon) = " << offset << " deg over " << ours.size()
               << " frames\n";
