@@ -7,6 +7,7 @@
 #include "MocapTakeView.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -1100,6 +1101,219 @@ std::string Fixed1(double v)
   std::snprintf(buf, sizeof(buf), "%.1f", v);
   return buf;
 }
+
+// A SCoRE fit between two clusters with no fallback (the clusters map) that passed its test.
+struct UsedFit
+{
+  bool Ok = false;
+  FunctionalFit Fit;
+  std::vector<std::string> Proximal, Distal;
+  std::vector<SegmentPose> A, B; // the two segments' poses over the sampled frames
+};
+
+// The mean, over the sampled frames, of a direction fixed in the segment posed by `poses`, seen
+// in the frame posed by `frame` (the same frames); zero when no frame has both.
+Eigen::Vector3d MeanDirection(const std::vector<SegmentPose>& frame,
+  const std::vector<SegmentPose>& poses, const Eigen::Vector3d& direction)
+{
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t f = 0; f < frame.size() && f < poses.size(); ++f)
+  {
+    if (frame[f].Valid && poses[f].Valid)
+    {
+      sum += frame[f].R.transpose() * (poses[f].R * direction);
+    }
+  }
+  return sum;
+}
+
+// Cluster hips that are hinges (a walk's flexion leaves each centre undetermined along its
+// axis, where the prior, the midpoint of the clusters, puts it far out): both are moved along
+// their axes to Hara et al.'s width from the leg length the take's own knee and ankle centres
+// give, either side of the plane midway between the thigh clusters. The knee and ankle centres
+// of the same leg, hinges too with priors as far out, are moved along their own axes by the
+// hip's medio-lateral move, so that the leg keeps the frontal-plane alignment its clusters give
+// (Documentation/BodyModel.md, "Segment clusters").
+void ConstrainHingedHips(
+  BodyMap& map, std::array<UsedFit, RoleCount>& used, double metresPerUnit)
+{
+  const int ri = RoleIndex(Role::RightHip), li = RoleIndex(Role::LeftHip);
+  UsedFit& r = used[ri];
+  UsedFit& l = used[li];
+  if (!r.Ok || !l.Ok || r.Proximal != l.Proximal ||
+    (r.Fit.AxisProximal.isZero() && l.Fit.AxisProximal.isZero()))
+  {
+    return; // not two cluster hips, or the motion determined them
+  }
+  auto unapplied = [&](const std::string& why) {
+    for (int k : { ri, li })
+    {
+      map.Notes[k] += "; hip width not constrained: " + why;
+    }
+  };
+  if (!(metresPerUnit > 0.0))
+  {
+    unapplied("the take's length unit is not known");
+    return;
+  }
+  const double mm = 1000.0 * metresPerUnit;
+  // The plane midway between the thigh clusters, in the pelvis cluster's frame.
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (std::size_t f = 0; f < r.A.size() && f < r.B.size() && f < l.B.size(); ++f)
+  {
+    if (r.A[f].Valid && r.B[f].Valid && l.B[f].Valid)
+    {
+      mid += r.A[f].R.transpose() * (0.5 * (r.B[f].T + l.B[f].T) - r.A[f].T);
+      ++n;
+    }
+  }
+  if (n == 0)
+  {
+    unapplied("no frame has the pelvis and both thigh clusters");
+    return;
+  }
+  mid /= n;
+  // Per side: the hip, knee and ankle roles (the chain of clusters, where complete).
+  struct Leg
+  {
+    int Hip, Knee, Ankle;
+    bool Chain = false;
+    double Shift = 0.0; // the hip's medio-lateral move (along the mid-plane's normal)
+  };
+  Leg legs[2] = { { ri, RoleIndex(Role::RightKnee), RoleIndex(Role::RightFoot) },
+    { li, RoleIndex(Role::LeftKnee), RoleIndex(Role::LeftFoot) } };
+  for (Leg& leg : legs)
+  {
+    const UsedFit& hip = used[leg.Hip];
+    const UsedFit& knee = used[leg.Knee];
+    const UsedFit& ankle = used[leg.Ankle];
+    leg.Chain = knee.Ok && ankle.Ok && knee.Proximal == hip.Distal &&
+      ankle.Proximal == knee.Distal;
+  }
+  std::array<FunctionalFit, RoleCount> original;
+  for (int k = 0; k < RoleCount; ++k)
+  {
+    original[k] = used[k].Fit;
+  }
+  double legLength = 0.0, half = 0.0;
+  std::string why;
+  // The femur's length depends a little on where the centres sit on their axes: three rounds,
+  // each from the fits as SCoRE left them.
+  for (int round = 0; round < 3; ++round)
+  {
+    double sum = 0.0;
+    int sides = 0;
+    for (const Leg& leg : legs)
+    {
+      if (leg.Chain)
+      {
+        const double femur = (used[leg.Hip].Fit.Distal - used[leg.Knee].Fit.Proximal).norm();
+        const double shank = (used[leg.Knee].Fit.Distal - used[leg.Ankle].Fit.Proximal).norm();
+        sum += LegLengthFromSegments(femur * mm, shank * mm);
+        ++sides;
+      }
+    }
+    for (int k = 0; k < RoleCount; ++k)
+    {
+      used[k].Fit = original[k];
+    }
+    if (sides == 0)
+    {
+      unapplied("no leg has functional hip, knee and ankle centres to give its length");
+      return;
+    }
+    legLength = sum / sides;
+    half = HaraHipLateral(legLength) / mm;
+    if (!PlaceHingedHips(r.Fit, l.Fit, mid, half, why))
+    {
+      unapplied(why);
+      return;
+    }
+    // The mid-plane's normal, right to left hip reversed: from the left hip to the right.
+    const Eigen::Vector3d u = (original[ri].Proximal - original[li].Proximal).normalized();
+    for (Leg& leg : legs)
+    {
+      leg.Shift = (used[leg.Hip].Fit.Proximal - original[leg.Hip].Proximal).dot(u);
+      if (!leg.Chain)
+      {
+        continue;
+      }
+      // Knee: its axis in the thigh cluster; ankle: in the shank cluster; both seen in the
+      // pelvis cluster through the poses the fits sampled.
+      const std::vector<SegmentPose>& pelvis = r.A;
+      for (int k : { leg.Knee, leg.Ankle })
+      {
+        FunctionalFit& fit = used[k].Fit;
+        if (fit.AxisProximal.isZero())
+        {
+          continue; // the motion determined it
+        }
+        Eigen::Vector3d axis;
+        if (k == leg.Knee)
+        {
+          axis = MeanDirection(pelvis, used[k].A, fit.AxisProximal);
+        }
+        else
+        {
+          // The shank's poses are the knee fit's distal ones.
+          axis = MeanDirection(pelvis, used[leg.Knee].B, fit.AxisProximal);
+        }
+        const double along = axis.normalized().dot(u);
+        if (axis.isZero() || !(std::abs(along) > 0.5))
+        {
+          continue;
+        }
+        const double d = leg.Shift / along;
+        fit.Proximal += d * fit.AxisProximal;
+        fit.Distal += d * fit.AxisDistal;
+      }
+    }
+  }
+  double rms[RoleCount];
+  bool passes = true;
+  for (int k = 0; k < RoleCount; ++k)
+  {
+    rms[k] = used[k].Ok ? SCoRERms(used[k].A, used[k].B, used[k].Fit.Proximal,
+                            used[k].Fit.Distal)
+                        : 0.0;
+    passes = passes &&
+      (!used[k].Ok || rms[k] <= map.Functional.MaximumRelativeRms * original[k].Radius);
+  }
+  const std::string rule = "hip width " + Fixed1(2.0 * half * mm) +
+    " mm (Hara et al. 2016, 2 x (8 + 0.086 LL), leg length LL " + Fixed1(legLength) +
+    " mm from the femur and shank centres), either side of the plane midway between the thigh "
+    "clusters";
+  if (!passes)
+  {
+    for (int k = 0; k < RoleCount; ++k)
+    {
+      used[k].Fit = original[k];
+    }
+    unapplied(rule + " would raise a residual above " +
+      Fixed1(100.0 * map.Functional.MaximumRelativeRms) + "% of its radius");
+    return;
+  }
+  auto tell = [&](int k, const std::string& what) {
+    const std::string text = "; " + what + ": moved " +
+      Fixed1((used[k].Fit.Proximal - original[k].Proximal).norm()) + ", rms " +
+      Fixed1(original[k].Rms) + " -> " + Fixed1(rms[k]);
+    const std::size_t at = map.Notes[k].rfind("); else ");
+    map.Notes[k].insert(at == std::string::npos ? map.Notes[k].size() : at, text);
+    map.Positions[k].Offset = used[k].Fit.Proximal;
+  };
+  for (const Leg& leg : legs)
+  {
+    tell(leg.Hip, "on the axis at the " + rule);
+    for (int k : { leg.Knee, leg.Ankle })
+    {
+      if (leg.Chain && !(used[k].Fit.Proximal - original[k].Proximal).isZero())
+      {
+        tell(k, "on the axis, moved with the hip (" + Fixed1(leg.Shift) + " across)");
+      }
+    }
+  }
+}
 } // namespace
 
 bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map, const Eigen::Vector3d& up,
@@ -1121,6 +1335,7 @@ bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map, const Eigen::V
   // Up to 4000 frames spread over the take: enough for the fit, bounded cost.
   const vtkIdType stride = std::max<vtkIdType>(1, frames / 4000);
   std::vector<Eigen::Vector3d> scratch;
+  std::array<UsedFit, RoleCount> used;
   for (int ri = 0; ri < RoleCount; ++ri)
   {
     PositionSource& ps = map.Positions[ri];
@@ -1273,6 +1488,16 @@ bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map, const Eigen::V
         Fixed1(100.0 * map.Functional.MaximumRelativeRms) + "% of the radius");
       continue;
     }
+    if (!ps.Distal.empty() && ps.Fallback.empty())
+    {
+      UsedFit& u = used[ri];
+      u.Ok = true;
+      u.Fit = fit;
+      u.Proximal = ps.Names;
+      u.Distal = ps.Distal;
+      u.A = a;
+      u.B = b;
+    }
     PositionSource fixed;
     fixed.Type = PositionSource::Fixed;
     fixed.Names = ps.Names;
@@ -1281,6 +1506,7 @@ bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map, const Eigen::V
     ps = fixed;
     map.Notes[ri] = "functional centre: " + where + " (" + figures + "); else " + fallbackNote;
   }
+  ConstrainHingedHips(map, used, metresPerUnit);
   // A frame built on a role that is now missing is missing too.
   for (int k = 0; k < FrameRoleCount; ++k)
   {

@@ -140,6 +140,7 @@ bool FitSCoRE(const std::vector<SegmentPose>& proximal, const std::vector<Segmen
   {
     return false;
   }
+  int undetermined = -1;
   for (int i = 0; i < 6; ++i)
   {
     if (lambda(i) > 5e-3 * largest)
@@ -149,25 +150,84 @@ bool FitSCoRE(const std::vector<SegmentPose>& proximal, const std::vector<Segmen
     else
     {
       ++fit.Hinge;
+      undetermined = i;
     }
   }
   fit.Proximal = x.head<3>();
   fit.Distal = x.tail<3>();
-  double sum = 0.0;
-  for (std::size_t f = 0; f < n; ++f)
+  if (fit.Hinge == 1 && v.col(undetermined).head<3>().norm() > 1e-6)
   {
-    const SegmentPose& a = proximal[f];
-    const SegmentPose& b = distal[f];
-    if (a.Valid && b.Valid)
-    {
-      sum += (a.R * fit.Proximal + a.T - b.R * fit.Distal - b.T).squaredNorm();
-    }
+    const double norm = v.col(undetermined).head<3>().norm();
+    fit.AxisProximal = v.col(undetermined).head<3>() / norm;
+    fit.AxisDistal = v.col(undetermined).tail<3>() / norm;
   }
-  fit.Rms = std::sqrt(sum / fit.Frames);
+  fit.Rms = SCoRERms(proximal, distal, fit.Proximal, fit.Distal);
   fit.Range = RotationRange(relative);
   fit.Radius = std::max(fit.Proximal.norm(), fit.Distal.norm());
   fit.Hinge = std::min(fit.Hinge, 1);
   return fit.Proximal.allFinite() && fit.Distal.allFinite();
+}
+
+double SCoRERms(const std::vector<SegmentPose>& proximalPoses,
+  const std::vector<SegmentPose>& distalPoses, const Eigen::Vector3d& proximal,
+  const Eigen::Vector3d& distal)
+{
+  double sum = 0.0;
+  int frames = 0;
+  const std::size_t n = std::min(proximalPoses.size(), distalPoses.size());
+  for (std::size_t f = 0; f < n; ++f)
+  {
+    const SegmentPose& a = proximalPoses[f];
+    const SegmentPose& b = distalPoses[f];
+    if (a.Valid && b.Valid)
+    {
+      sum += (a.R * proximal + a.T - b.R * distal - b.T).squaredNorm();
+      ++frames;
+    }
+  }
+  return frames > 0 ? std::sqrt(sum / frames) : std::nan("");
+}
+
+double HaraHipLateral(double legLengthMm)
+{
+  return 8.0 + 0.086 * legLengthMm;
+}
+
+double LegLengthFromSegments(double femurMm, double shankMm)
+{
+  return (femurMm + shankMm + 9.0) / (1.0 - 0.078);
+}
+
+bool PlaceHingedHips(FunctionalFit& right, FunctionalFit& left,
+  const Eigen::Vector3d& midpoint, double halfWidth, std::string& why)
+{
+  if (right.AxisProximal.isZero() || left.AxisProximal.isZero())
+  {
+    why = "a hip is not a hinge with one undetermined axis";
+    return false;
+  }
+  // Both axes pointing from the left hip's side to the right hip's.
+  const Eigen::Vector3d across = right.Proximal - left.Proximal;
+  const double sr = right.AxisProximal.dot(across) < 0.0 ? -1.0 : 1.0;
+  const double sl = left.AxisProximal.dot(across) < 0.0 ? -1.0 : 1.0;
+  const Eigen::Vector3d ar = sr * right.AxisProximal, al = sl * left.AxisProximal;
+  // The mid-plane's normal: the mean of the two axes. Mirror images of each other about that
+  // plane (a walk's hip axes tilt down and back laterally, 17 to 20 degrees on each side in the
+  // c3d.org cluster takes), they meet it at the same angle.
+  const Eigen::Vector3d u = (ar + al).normalized();
+  if (!(ar.dot(u) > std::cos(45.0 * M_PI / 180.0)))
+  {
+    why = "the two hips' axes are more than 90 deg apart";
+    return false;
+  }
+  // (c + d a - midpoint) . u = +-halfWidth, for each hip.
+  const double dr = (halfWidth - (right.Proximal - midpoint).dot(u)) / ar.dot(u);
+  const double dl = (-halfWidth - (left.Proximal - midpoint).dot(u)) / al.dot(u);
+  right.Proximal += dr * ar;
+  right.Distal += dr * sr * right.AxisDistal;
+  left.Proximal += dl * al;
+  left.Distal += dl * sl * left.AxisDistal;
+  return true;
 }
 
 bool FitSphere(const std::vector<Eigen::Vector3d>& points, FunctionalFit& fit)

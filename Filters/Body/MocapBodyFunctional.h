@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
 #include <vector>
 
 namespace mocap
@@ -54,6 +55,11 @@ struct FunctionalFit
   int Hinge = 0;
   /// The frames used.
   int Frames = 0;
+  /// SCoRE with exactly one undetermined direction (a hinge): that direction, as a unit vector
+  /// in the proximal frame, and the matching move of the centre in the distal frame (moving the
+  /// proximal centre by d * AxisProximal moves the distal one by d * AxisDistal). Zero otherwise.
+  Eigen::Vector3d AxisProximal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d AxisDistal = Eigen::Vector3d::Zero();
 };
 
 /**
@@ -74,6 +80,35 @@ MOCAPVTKFILTERSBODY_EXPORT bool FitClusterPose(const std::vector<Eigen::Vector3d
 MOCAPVTKFILTERSBODY_EXPORT bool FitSCoRE(const std::vector<SegmentPose>& proximal,
   const std::vector<SegmentPose>& distal, const Eigen::Vector3d& prior1,
   const Eigen::Vector3d& prior2, FunctionalFit& fit);
+
+/// The SCoRE residual (root mean square over the frames where both poses are valid) of the
+/// centre `proximal` (in segment 1) / `distal` (in segment 2); NaN without such a frame.
+MOCAPVTKFILTERSBODY_EXPORT double SCoRERms(const std::vector<SegmentPose>& proximalPoses,
+  const std::vector<SegmentPose>& distalPoses, const Eigen::Vector3d& proximal,
+  const Eigen::Vector3d& distal);
+
+/// Hara, McGinley, Briggs, Baker & Sangeux 2016 ("Predicting the location of the hip joint
+/// centres, impact of age group and sex", Scientific Reports 6:37707): the hip joint centre's
+/// medio-lateral distance from the midpoint of the two ASIS, 8 + 0.086 LL mm, LL the leg length
+/// (ASIS to medial malleolus) in mm. The two hips are twice this apart.
+MOCAPVTKFILTERSBODY_EXPORT double HaraHipLateral(double legLengthMm);
+
+/// The leg length LL of Hara et al. (ASIS to medial malleolus, mm) from the joint-centre lengths
+/// of the femur (hip to knee) and shank (knee to ankle), mm: the leg read as straight, the ASIS
+/// straight above the hip by Hara's vertical offset 9 + 0.078 LL and the medial malleolus at the
+/// ankle centre's height, LL = femur + shank + 9 + 0.078 LL.
+MOCAPVTKFILTERSBODY_EXPORT double LegLengthFromSegments(double femurMm, double shankMm);
+
+/**
+ * Two hinged hips of one proximal segment (a pelvis cluster): each centre slides along its own
+ * undetermined axis (FunctionalFit::AxisProximal) until it is `halfWidth` from the mid-plane,
+ * the plane through `midpoint` (proximal frame) normal to the mean of the two axes (the axes
+ * are that plane's mirror images); right on the side of `right.Proximal`. Distal centres move
+ * with them. False with `why` when an axis is missing or the two axes are more than 90 degrees
+ * apart (then nothing is changed).
+ */
+MOCAPVTKFILTERSBODY_EXPORT bool PlaceHingedHips(FunctionalFit& right, FunctionalFit& left,
+  const Eigen::Vector3d& midpoint, double halfWidth, std::string& why);
 
 /**
  * The centre and radius of the sphere that best fits `points` (non-finite entries skipped):

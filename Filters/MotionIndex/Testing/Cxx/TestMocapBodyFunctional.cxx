@@ -437,8 +437,8 @@ void CheckClusterTake(const char* relative, const std::vector<std::string>& give
   ASSERT_GT(n, 20);
   const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
   std::printf("%s: right femur %.1f mm, sd %.1f mm over %d frames\n", relative, mean, sd, n);
-  EXPECT_GT(mean, 300.0);
-  EXPECT_LT(mean, 550.0);
+  EXPECT_GT(mean, 380.0);
+  EXPECT_LT(mean, 470.0);
   EXPECT_LT(sd, 15.0);
   Eigen::Vector3d forward = last - first;
   forward -= forward.dot(up) * up;
@@ -455,8 +455,211 @@ void CheckClusterTake(const char* relative, const std::vector<std::string>& give
   std::printf("%s: hips %.1f mm apart, left hip on the left in %d of %zu frames\n", relative,
     width, onLeft, lateral.size());
   EXPECT_EQ(onLeft, static_cast<int>(lateral.size()));
-  EXPECT_GT(width, 100.0);
-  EXPECT_LT(width, 350.0);
+  // Hara et al.'s width from the take's own leg length (Eb015pi 154.7 mm from LL 806 mm,
+  // pc_real 166.9 mm from LL 877 mm; 251.9 and 299.2 mm before the rule).
+  EXPECT_NE(explained.find("on the axis at the hip width"), std::string::npos) << explained;
+  EXPECT_GT(width, 145.0);
+  EXPECT_LT(width, 190.0);
+}
+
+// A made cluster walk, Z up, walking along +X, in mm: pelvis cluster PV1-4 behind the pelvis,
+// thigh clusters RTH1-4 / LTH1-4 on wands 120 mm out from the hip line, shank and foot clusters;
+// each hip a ball joint at (0, -+width/2, 0) of the pelvis, the knee `femur` below the hip and
+// the ankle `shank` below the knee. The thigh flexes 25 deg each way, with `abduction` and
+// `rotation` degrees of the other two motions; knees and ankles are hinges.
+struct ClusterWalk
+{
+  vtkSmartPointer<vtkPolyData> Take;
+  std::vector<Eigen::Vector3d> Hips[2]; // true centres per frame: right, left
+};
+
+ClusterWalk MakeClusterWalk(double width, double femur, double shank, double abduction,
+  double rotation)
+{
+  const int frames = 400;
+  const std::vector<Eigen::Vector3d> pelvisCluster = { { -130, -40, 60 }, { -130, 40, 60 },
+    { -150, 0, 110 }, { -110, 0, 20 } };
+  const std::vector<Eigen::Vector3d> thigh = { { 30, -120, -150 }, { -30, -125, -200 },
+    { 20, -115, -280 }, { -10, -130, -330 } };
+  const std::vector<Eigen::Vector3d> shankCluster = { { 30, -55, -100 }, { -30, -60, -150 },
+    { 20, -50, -250 }, { -20, -45, -300 } };
+  const std::vector<Eigen::Vector3d> foot = { { 60, -10, -40 }, { 120, 15, -50 },
+    { 160, -25, -55 } };
+  std::vector<std::string> names = { "PV1", "PV2", "PV3", "PV4" };
+  for (const char* side : { "R", "L" })
+  {
+    for (const char* seg : { "TH", "SK", "FT" })
+    {
+      for (int i = 1; i <= (std::string(seg) == "FT" ? 3 : 4); ++i)
+      {
+        names.push_back(std::string(side) + seg + std::to_string(i));
+      }
+    }
+  }
+  const int J = static_cast<int>(names.size());
+  ClusterWalk w;
+  w.Take = vtkSmartPointer<vtkPolyData>::New();
+  vtkMocapTake::Initialize(w.Take, frames, J, false);
+  for (int j = 0; j < J; ++j)
+  {
+    vtkMocapTake::SetJoint(w.Take, j, names[j], -1);
+  }
+  vtkMocapTake::SetFrameRate(w.Take, 100.0);
+  vtkMocapTake::SetUnits(w.Take, "mm");
+  vtkMocapTake::SetUpAxis(w.Take, "Z");
+  std::mt19937 random(11);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  for (int f = 0; f < frames; ++f)
+  {
+    const double phase = 2.0 * M_PI * f / 100.0; // a stride a second
+    const Eigen::Matrix3d rp = Turn(5.0 * std::sin(phase), z) * Turn(3.0 * std::sin(phase), x);
+    const Eigen::Vector3d tp(1.2 * f * 10.0, 0.0, 950.0);
+    int j = 0;
+    auto put = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d q = p + Eigen::Vector3d(noise(random), noise(random), noise(random));
+      w.Take->GetPoints()->SetPoint(static_cast<vtkIdType>(f) * J + j++, q.data());
+    };
+    for (const auto& m : pelvisCluster)
+    {
+      put(tp + rp * m);
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      const double s = k == 0 ? 1.0 : -1.0; // right: y negative
+      const Eigen::Vector3d mirror(1.0, s, 1.0);
+      const double ph = phase + (k == 0 ? 0.0 : M_PI);
+      const Eigen::Matrix3d rt = rp * Turn(25.0 * std::sin(ph), y) *
+        Turn(s * abduction * std::sin(ph + 0.5), x) * Turn(s * rotation * std::sin(2 * ph), z);
+      const Eigen::Vector3d hip = tp + rp * Eigen::Vector3d(0.0, -s * width / 2.0, 0.0);
+      w.Hips[k].push_back(hip);
+      const Eigen::Matrix3d rs = rt * Turn(-30.0 * (1.0 - std::cos(ph)), y) *
+        Turn(3.0 * std::sin(ph), z);
+      const Eigen::Vector3d knee = hip + rt * Eigen::Vector3d(0.0, 0.0, -femur);
+      const Eigen::Matrix3d rf =
+        rs * Turn(25.0 * std::sin(ph), y) * Turn(s * 4.0 * std::sin(2 * ph), x);
+      const Eigen::Vector3d ankle = knee + rs * Eigen::Vector3d(0.0, 0.0, -shank);
+      for (const auto& m : thigh)
+      {
+        put(hip + rt * m.cwiseProduct(mirror));
+      }
+      for (const auto& m : shankCluster)
+      {
+        put(knee + rs * m.cwiseProduct(mirror));
+      }
+      for (const auto& m : foot)
+      {
+        put(ankle + rf * m.cwiseProduct(mirror));
+      }
+    }
+  }
+  return w;
+}
+
+// The mean distance (mm) of the body joints' hips from the made centres, and their mean width.
+void HipErrors(const ClusterWalk& w, const std::string& expectedNote, double error[2],
+  double& width)
+{
+  vtkNew<vtkMocapBodyMap> map;
+  const std::string explained = map->Describe(w.Take);
+  EXPECT_EQ(explained.rfind("body map: clusters\n", 0), 0u) << explained;
+  if (expectedNote.empty())
+  {
+    EXPECT_EQ(explained.find("hip width"), std::string::npos) << explained;
+  }
+  else
+  {
+    EXPECT_NE(explained.find(expectedNote), std::string::npos) << explained;
+  }
+  vtkNew<vtkMocapBodyJoints> joints;
+  joints->SetInputData(w.Take);
+  joints->SetBodyMap(map);
+  mocap::testing::ExpectVTKMessages messages; // the missing arm and trunk roles
+  joints->Update();
+  mocap::TakeView view;
+  std::string bindError;
+  ASSERT_TRUE(view.Bind(joints->GetOutput(), bindError)) << bindError;
+  const int hips[2] = { view.JointIndex("RightHip"), view.JointIndex("LeftHip") };
+  ASSERT_GE(std::min(hips[0], hips[1]), 0);
+  width = 0.0;
+  for (int k = 0; k < 2; ++k)
+  {
+    double sum = 0.0;
+    for (vtkIdType f = 0; f < view.Frames(); ++f)
+    {
+      const Eigen::Vector3d p = view.Position(f, hips[k]);
+      ASSERT_TRUE(p.allFinite()) << "frame " << f;
+      sum += (p - w.Hips[k][f]).norm();
+      if (k == 0)
+      {
+        width += (p - view.Position(f, hips[1])).norm();
+      }
+    }
+    error[k] = sum / view.Frames();
+  }
+  width /= view.Frames();
+}
+
+TEST(BodyFunctional, ClusterHipsOnAHingeGetHaraWidthFromTheLegLength)
+{
+  // Mostly flexion (3 deg of ab/adduction and of rotation): each hip's centre is undetermined
+  // along its flexion axis. Femur 420, shank 410: Hara's leg length (420 + 410 + 9) / 0.922 =
+  // 910.0 mm, hip 8 + 0.086 * 910.0 = 86.26 mm from the middle; the made hips are that apart.
+  const double width = 2.0 * mocap::body::HaraHipLateral(
+                               mocap::body::LegLengthFromSegments(420.0, 410.0));
+  EXPECT_NEAR(width, 172.5, 0.1);
+  const ClusterWalk w = MakeClusterWalk(width, 420.0, 410.0, 3.0, 3.0);
+  double error[2], found;
+  HipErrors(w, "on the axis at the hip width", error, found);
+  std::printf("made hinge: hips %.1f mm apart (made %.1f), off by %.1f / %.1f mm\n", found, width,
+    error[0], error[1]);
+  // The clusters' midpoints alone (the rule not applied: measured with the ankles moving too
+  // little to be fitted) put them 222.3 mm apart, 25 mm off each; with it, 174.2 mm and 1.3 mm.
+  EXPECT_NEAR(found, width, 5.0);
+  EXPECT_LT(error[0], 6.0);
+  EXPECT_LT(error[1], 6.0);
+}
+
+TEST(BodyFunctional, ClusterHipsTheMotionDeterminesKeepTheirFit)
+{
+  // 25 deg of ab/adduction and 20 of rotation: the motion fixes the centres, whatever Hara's
+  // regression says (these hips are 230 mm apart, 57 mm more than it).
+  const ClusterWalk w = MakeClusterWalk(230.0, 420.0, 410.0, 25.0, 20.0);
+  double error[2], found;
+  HipErrors(w, "", error, found);
+  std::printf("made ball joints: hips %.1f mm apart (made 230.0), off by %.1f / %.1f mm\n",
+    found, error[0], error[1]);
+  EXPECT_NEAR(found, 230.0, 3.0);
+  EXPECT_LT(error[0], 3.0);
+  EXPECT_LT(error[1], 3.0);
+}
+
+TEST(BodyFunctional, PlaceHingedHipsKeepsTheMidPlaneAndTheWidth)
+{
+  // Two axes tilted as mirror images (20 deg down laterally), centres placed far out.
+  FunctionalFit r, l;
+  r.AxisProximal = Eigen::Vector3d(0.0, -std::cos(0.349), -std::sin(0.349));
+  l.AxisProximal = Eigen::Vector3d(0.0, -std::cos(0.349), std::sin(0.349)); // pointing medially
+  r.AxisDistal = Eigen::Vector3d(0.0, -1.0, 0.0);
+  l.AxisDistal = Eigen::Vector3d(0.0, 1.0, 0.0);
+  r.Proximal = Eigen::Vector3d(10.0, -150.0, -60.0);
+  l.Proximal = Eigen::Vector3d(12.0, 140.0, -58.0);
+  const FunctionalFit r0 = r, l0 = l;
+  std::string why;
+  ASSERT_TRUE(mocap::body::PlaceHingedHips(r, l, Eigen::Vector3d(0.0, 5.0, 0.0), 85.0, why));
+  // The mid-plane's normal is y: right at y = 5 - 85, left at 5 + 85, each on its own axis.
+  EXPECT_NEAR(r.Proximal.y(), -80.0, 1e-9);
+  EXPECT_NEAR(l.Proximal.y(), 90.0, 1e-9);
+  EXPECT_NEAR((r.Proximal - r0.Proximal).cross(r.AxisProximal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((l.Proximal - l0.Proximal).cross(l.AxisProximal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(r.Proximal.x(), 10.0, 1e-9);
+  // A hip without an axis: nothing changes.
+  FunctionalFit ball = r0;
+  ball.AxisProximal.setZero();
+  FunctionalFit other = l0;
+  EXPECT_FALSE(mocap::body::PlaceHingedHips(ball, other, Eigen::Vector3d::Zero(), 85.0, why));
+  EXPECT_EQ(other.Proximal, l0.Proximal);
 }
 
 TEST(BodyFunctional, ClusterTakeEb015GivesTheLegRows)
