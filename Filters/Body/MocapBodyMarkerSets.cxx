@@ -237,25 +237,81 @@ void AddKeys(const std::vector<Spellings>& table, Mark m, bool right, std::vecto
   }
 }
 
-// The take's markers for every landmark: the chosen set's spellings first, then the joint
-// centres, then every other set's (a lab that mixes two sets' names still gets its roles).
+// The lookup keys of one set, made once: they depend on the tables only, and choosing a body
+// map builds every set's map for each take (normalising the spellings again each time was a
+// quarter of the CPU of adding a BVH take to a database).
+struct SetKeys
+{
+  /// Per landmark and side, the keys in the order they are tried: the set's own spellings
+  /// first, then the joint centres', then every other set's (a lab that mixes two sets' names
+  /// still gets its roles).
+  std::vector<std::string> Landmark[static_cast<int>(Mark::Count)][2];
+  /// The set's own keys, one per spelling and side (an unsided spelling once): its "vote".
+  std::vector<std::string> Own;
+};
+
+SetKeys MakeSetKeys(const MarkerSet& set)
+{
+  SetKeys out;
+  for (int m = 0; m < static_cast<int>(Mark::Count); ++m)
+  {
+    for (int side = 0; side < (m < SidedCount ? 2 : 1); ++side)
+    {
+      const bool right = side == 1;
+      auto& keys = out.Landmark[m][side];
+      AddKeys(set.Table, static_cast<Mark>(m), right, keys);
+      AddKeys(JointCentres(), static_cast<Mark>(m), right, keys);
+      for (const auto& other : MarkerSets())
+      {
+        AddKeys(other.Table, static_cast<Mark>(m), right, keys);
+      }
+    }
+  }
+  for (const auto& e : set.Table)
+  {
+    for (const char* spelling : e.Names)
+    {
+      for (bool right : { false, true })
+      {
+        for (auto& k : Keys(spelling, right))
+        {
+          out.Own.push_back(std::move(k));
+        }
+        if (std::string(spelling).find('%') == std::string::npos)
+        {
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+const SetKeys& KeysOf(const MarkerSet& set)
+{
+  static const std::vector<SetKeys> all = [] {
+    std::vector<SetKeys> made;
+    for (const auto& s : MarkerSets())
+    {
+      made.push_back(MakeSetKeys(s));
+    }
+    return made;
+  }();
+  return all[static_cast<std::size_t>(&set - MarkerSets().data())];
+}
+
+// The take's markers for every landmark, found by the set's keys (SetKeys says in which order).
 class Landmarks
 {
 public:
   Landmarks(const Resolver& r, const MarkerSet& chosen)
   {
+    const SetKeys& table = KeysOf(chosen);
     for (int m = 0; m < static_cast<int>(Mark::Count); ++m)
     {
       for (int side = 0; side < (m < SidedCount ? 2 : 1); ++side)
       {
-        const bool right = side == 1;
-        std::vector<std::string> keys;
-        AddKeys(chosen.Table, static_cast<Mark>(m), right, keys);
-        AddKeys(JointCentres(), static_cast<Mark>(m), right, keys);
-        for (const auto& other : MarkerSets())
-        {
-          AddKeys(other.Table, static_cast<Mark>(m), right, keys);
-        }
+        const std::vector<std::string>& keys = table.Landmark[m][side];
         if (static_cast<Mark>(m) == Mark::Head)
         {
           // Every head marker present, averaged.
@@ -297,25 +353,9 @@ private:
 // How many of a set's own spellings the take has (the set's "vote").
 int CountOwnNames(const MarkerSet& set, const Resolver& r)
 {
-  int n = 0;
-  for (const auto& e : set.Table)
-  {
-    for (const char* spelling : e.Names)
-    {
-      for (bool right : { false, true })
-      {
-        for (const auto& k : Keys(spelling, right))
-        {
-          n += r.Has(k) ? 1 : 0;
-        }
-        if (std::string(spelling).find('%') == std::string::npos)
-        {
-          break;
-        }
-      }
-    }
-  }
-  return n;
+  const auto& own = KeysOf(set).Own;
+  return static_cast<int>(
+    std::count_if(own.begin(), own.end(), [&](const std::string& k) { return r.Has(k); }));
 }
 
 std::vector<std::string> Present(const Landmarks& lm, std::initializer_list<Mark> marks)
