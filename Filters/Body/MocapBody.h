@@ -148,10 +148,11 @@ struct PositionSource
   /// Functional: where the role comes from when the motion does not determine the centre (at
   /// most one entry; none: the role is then missing).
   std::vector<PositionSource> Fallback;
-  /// An arm whose labels carry no side (a one-arm study: ACRO_tip, EPICl, STYLr): the map puts
-  /// it on both sides, -1 on the right role, +1 on the left; ResolveRestPoseAlignments keeps the
-  /// side the take shows (where the shoulder marker is in the pelvis or thorax frame) and
-  /// clears the other role. 0: a sided source.
+  /// An arm (a one-arm study: ACRO_tip, EPICl, STYLr) or a leg (Codamotion's unilateral
+  /// acquisition: Hip, Knee, Ankle) whose labels carry no side: the map puts it on both sides,
+  /// -1 on the right role, +1 on the left; ResolveRestPoseAlignments keeps the side the take
+  /// shows (where the shoulder, else elbow, or the knee marker is in the pelvis or thorax
+  /// frame) and clears the other role. 0: a sided source.
   int UnsidedArm = 0;
 };
 

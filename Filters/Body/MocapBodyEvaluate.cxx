@@ -739,7 +739,17 @@ bool ResolveUnsidedArms(const TakeView& view, BodyMap& map, const Eigen::Vector3
   {
     return true;
   }
-  const Role probes[] = { Role::LeftShoulder, Role::LeftElbow };
+  // The arm's side from its shoulder (else elbow) marker, a leg's from its knee marker.
+  Role probeRole = Role::LeftKnee;
+  for (Role candidate : { Role::LeftShoulder, Role::LeftElbow, Role::LeftKnee })
+  {
+    if (map.Positions[RoleIndex(candidate)].UnsidedArm != 0)
+    {
+      probeRole = candidate;
+      break;
+    }
+  }
+  const std::string limb = probeRole == Role::LeftKnee ? "leg" : "arm";
   const vtkIdType frames = view.Frames();
   const vtkIdType step = std::max<vtkIdType>(1, frames / 64);
   int leftVotes = 0, rightVotes = 0;
@@ -754,7 +764,6 @@ bool ResolveUnsidedArms(const TakeView& view, BodyMap& map, const Eigen::Vector3
     {
       const double* m = pose.Frame(0, k);
       const double* origin = pose.Position(0, k == 0 ? Role::Waist : Role::Back);
-      const Role probeRole = probe.HasRole(probes[0]) ? probes[0] : probes[1];
       const double* q = pose.Position(0, probeRole);
       const Eigen::Vector3d x(m[0], m[1], m[2]), o(origin[0], origin[1], origin[2]);
       const Eigen::Vector3d p(q[0], q[1], q[2]);
@@ -783,8 +792,9 @@ bool ResolveUnsidedArms(const TakeView& view, BodyMap& map, const Eigen::Vector3
     }
     p = PositionSource();
     map.Notes[ri] = keep == 0
-      ? "missing (an arm with unsided labels, and no pelvis or thorax frame tells its side)"
-      : std::string("missing (the arm with unsided labels is on the ") +
+      ? "missing (" + std::string(limb == "arm" ? "an arm" : "a leg") +
+        " with unsided labels, and no pelvis or thorax frame tells its side)"
+      : "missing (the " + limb + " with unsided labels is on the " +
         (keep > 0 ? "left" : "right") + ")";
   }
   return true;

@@ -70,7 +70,9 @@ const std::vector<Spellings>& JointCentres()
   static const std::vector<Spellings> t = {
     // Codamotion's reference points (LeftHipJointCentre, ...) and Motion Analysis Cortex's
     // Helen Hayes virtual points (V_R.Hip_JC, ...): see Documentation/BodyModel.md.
-    { Mark::HJC, { "%HJC", "%_HJC", "%HipJC", "%.HipJoint", "%HipJointCentre", "V_%.Hip_JC" } },
+    { Mark::HJC,
+      { "%HJC", "%_HJC", "%HipJC", "%.HipJoint", "%HipJointCentre", "%.HipCentre",
+        "V_%.Hip_JC" } },
     { Mark::KJC, { "%KJC", "%KneeJC", "%.KneeJoint", "%KneeCentre", "V_%.Knee_JC" } },
     { Mark::AJC, { "%AJC", "%AnkleJC", "%.AnkleJoint", "%AnkleCentre", "V_%.Ankle_JC" } },
     { Mark::SJC, { "%SJC", "%ShoulderJC" } },
@@ -119,21 +121,23 @@ const std::vector<MarkerSet>& MarkerSets()
         { Mark::WristUln, { "%US" } } } },
     { "codamotion",
       { { Mark::ASIS, { "%.ASIS", "%A.S.I.S." } }, { Mark::PSIS, { "%.PSIS" } },
-        { Mark::Sacrum, { "Sacrum", "SACR" } }, { Mark::Trochanter, { "%.Hip" } },
-        { Mark::KneeLat, { "%.Knee", "%.Knee.Lat", "%LateralKnee" } },
-        { Mark::KneeMed, { "%.Knee.Med", "%MedialKnee" } },
-        { Mark::AnkleLat, { "%.Ankle", "%.Ankle.Lat", "%LateralAnkle" } },
-        { Mark::AnkleMed, { "%.Ankle.Med", "%MedialAnkle" } }, { Mark::Heel, { "%.Heel" } },
+        { Mark::Sacrum, { "Sacrum", "SACR", "Sac.Wand" } }, { Mark::Trochanter, { "%.Hip" } },
+        { Mark::KneeLat, { "%.Knee", "%.Knee.Lat", "%LateralKnee", "%.LatKnee" } },
+        { Mark::KneeMed, { "%.Knee.Med", "%MedialKnee", "%.MedKnee" } },
+        { Mark::AnkleLat, { "%.Ankle", "%.Ankle.Lat", "%LateralAnkle", "%.LatAnkle" } },
+        { Mark::AnkleMed, { "%.Ankle.Med", "%MedialAnkle", "%.MedAnkle" } },
+        { Mark::Heel, { "%.Heel" } },
         { Mark::Shoulder, { "%.Shoulder" } }, { Mark::ElbowLat, { "%.Elbow" } },
         { Mark::Wrist, { "%.Wrist" } }, { Mark::C7, { "C7" } } } },
     { "bts",
       { { Mark::ASIS, { "% asis" } }, { Mark::PSIS, { "% psis" } },
         { Mark::Sacrum, { "sacrum" } }, { Mark::KneeLat, { "% knee 1", "% knee" } },
-        { Mark::KneeMed, { "% knee 2", "% knee med" } },
-        { Mark::AnkleLat, { "% mall", "% ankle" } }, { Mark::AnkleMed, { "% mall med" } },
-        { Mark::Heel, { "% heel" } }, { Mark::C7, { "c7" } },
-        { Mark::Shoulder, { "% should", "% shoulder", "% acromion" } },
-        { Mark::ElbowLat, { "% elbow", "% elbow 1" } }, { Mark::Wrist, { "% wrist" } } } },
+        { Mark::KneeMed, { "% knee m", "% knee 2", "% knee med" } },
+        { Mark::AnkleLat, { "% mall", "% ankle" } },
+        { Mark::AnkleMed, { "% mall m", "% mall med" } }, { Mark::Heel, { "% heel" } },
+        { Mark::C7, { "c7" } }, { Mark::Shoulder, { "% should", "% shoulder", "% acromion" } },
+        { Mark::ElbowLat, { "% elb", "% elbow", "% elbow 1" } },
+        { Mark::Wrist, { "% wri", "% wrist" } } } },
     { "qualisys-isb",
       { { Mark::ASIS, { "%_IAS", "%_ASIS", "%ASIS", "ASIS%" } },
         { Mark::PSIS, { "%_IPS", "%_PSIS", "%PSIS", "PSIS%" } }, { Mark::Sacrum, { "SACR", "MIDPSIS" } },
@@ -427,6 +431,80 @@ void AddUnsidedArm(const Resolver& r, const MarkerSetSettings& settings, bool th
       put(Role::LeftHand, Midpoint(w, rad.empty() || uln.empty() ? "" : uln),
         rad.empty() || uln.empty() ? w + " (one wrist landmark)"
                                    : "mid-point of " + rad + " and " + uln);
+    }
+  }
+}
+
+// One leg with unsided labels, as Codamotion's unilateral acquisition names it (CX1 User Guide
+// p. 60: "ASIS", "PSIS", "Sac.Wand", "Knee", "Ankle", "Heel", optional "Hip"; "the direction of
+// travel is used to determine the side"): when the take has no pelvis frame and no leg role,
+// the pelvis is levelled forward from the PSIS (else the sacral wand) to the ASIS, and the
+// leg is put on both sides, marked UnsidedArm; ResolveUnsidedArms keeps the side of the pelvis
+// on which the knee marker is. No hip joint centre without the optional Hip (trochanter)
+// marker: one ASIS gives no pelvis width.
+void AddUnsidedLeg(const Resolver& r, BodyMap& map)
+{
+  if (map.Frames[0].Type != FrameSource::None)
+  {
+    return;
+  }
+  for (Role role : { Role::RightHip, Role::LeftHip, Role::RightKnee, Role::LeftKnee,
+         Role::RightFoot, Role::LeftFoot })
+  {
+    if (map.HasRole(role))
+    {
+      return;
+    }
+  }
+  const std::string asis = r.Find({ "asis" });
+  const std::string back = r.Find({ "psis", "sacwand", "sacrum" });
+  const std::string knee = r.Find({ "knee" });
+  if (asis.empty() || back.empty() || knee.empty())
+  {
+    return;
+  }
+  const std::string hip = r.Find({ "hip" });
+  const std::string ankle = r.Find({ "ankle" });
+  const std::string heel = r.Find({ "heel" });
+  FrameSource& waist = map.Frames[0];
+  waist.Type = FrameSource::Points;
+  waist.Primary = { 2, { back }, { asis } };
+  waist.Secondary = { 1, {}, {} };
+  waist.SecondaryIsUp = true;
+  map.FrameNotes[0] = "z from " + back + " forward to " + asis + ", levelled (one side of the "
+    "pelvis, unsided labels: the pelvis's tilt is unknown, Waist row missing)";
+  // The origin the side is judged from: the sacrum (on the midline), else the PSIS.
+  const std::string sacrum = r.Find({ "sacwand", "sacrum" });
+  const std::string origin = sacrum.empty() ? back : sacrum;
+  map.Positions[RoleIndex(Role::Waist)] = PointsOf({ origin });
+  map.Notes[RoleIndex(Role::Waist)] =
+    origin + (sacrum.empty() ? " (one side of the pelvis)" : " (the sacrum)");
+  const char* why = " (a leg with unsided labels: on the side its knee marker is, from the take)";
+  for (bool right : { true, false })
+  {
+    auto put = [&](Role left, const std::string& marker, const std::string& text) {
+      const Role role = right ? Mirror(left) : left;
+      PositionSource p = PointsOf({ marker });
+      p.UnsidedArm = right ? -1 : 1;
+      map.Positions[RoleIndex(role)] = p;
+      map.Notes[RoleIndex(role)] = text + why;
+    };
+    if (!hip.empty())
+    {
+      put(Role::LeftHip, hip, hip + " (the greater trochanter: lateral to the joint centre)");
+    }
+    else
+    {
+      map.Notes[RoleIndex(right ? Role::RightHip : Role::LeftHip)] =
+        "missing (a leg with unsided labels: no Hip (trochanter) marker, and one ASIS gives no "
+        "pelvis width for a regression)";
+    }
+    // The knee role is a probe of the side even without a hip.
+    put(Role::LeftKnee, knee, knee + " (a single knee marker)");
+    if (!ankle.empty() || !heel.empty())
+    {
+      put(Role::LeftFoot, ankle.empty() ? heel : ankle,
+        ankle.empty() ? heel + " (the heel: no ankle marker)" : ankle + " (a single ankle marker)");
     }
   }
 }
@@ -761,6 +839,7 @@ bool MakeMarkerSetMap(const std::string& name, const std::vector<std::string>& n
     }
   }
   AddUnsidedArm(r, settings, back.Type != FrameSource::None, map);
+  AddUnsidedLeg(r, map);
   return true;
 }
 } // namespace body

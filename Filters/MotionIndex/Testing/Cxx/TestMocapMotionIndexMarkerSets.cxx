@@ -168,6 +168,21 @@ const std::vector<SetCase>& Cases()
         { RKNEL, "r knee 1" }, { LANKL, "l mall" }, { RANKL, "r mall" }, { LHEE, "l heel" },
         { RHEE, "r heel" } },
       LowerRows },
+    { "bts", // the labels of public code reading BTS TDF files of a lab's running protocol
+      { { LASIS, "l asis" }, { RASIS, "r asis" }, { SACRUM, "sacrum" }, { C7, "c7" },
+        { LSHO, "l should" }, { RSHO, "r should" }, { LELBL, "l elb" }, { RELBL, "r elb" },
+        { LWRI, "l wri" }, { RWRI, "r wri" }, { LKNEL, "l knee" }, { LKNEM, "l knee m" },
+        { RKNEL, "r knee" }, { RKNEM, "r knee m" }, { LANKL, "l mall" },
+        { LANKM, "l mall m" }, { RANKL, "r mall" }, { RANKM, "r mall m" },
+        { LHEE, "l heel" }, { RHEE, "r heel" } },
+      AllRows },
+    { "codamotion", // the CX1 User Guide's segment reference points (p. 73)
+      { { LASIS, "L.Asis" }, { RASIS, "R.Asis" }, { SACRUM, "Sacrum" },
+        { LKNEL, "L.LatKnee" }, { LKNEM, "L.MedKnee" }, { RKNEL, "R.LatKnee" },
+        { RKNEM, "R.MedKnee" }, { LANKL, "L.LatAnkle" }, { LANKM, "L.MedAnkle" },
+        { RANKL, "R.LatAnkle" }, { RANKM, "R.MedAnkle" }, { LHEE, "L.Heel" },
+        { RHEE, "R.Heel" } },
+      LowerRows },
     { "qualisys-isb",
       { { LASIS, "L_IAS" }, { RASIS, "R_IAS" }, { LPSIS, "L_IPS" }, { RPSIS, "R_IPS" },
         { CLAV, "SNJ" }, { STRN, "SXS" }, { C7, "CV7" }, { T10, "TV8" }, { LSHO, "L_SAJ" },
@@ -458,6 +473,66 @@ TEST(MotionIndexMarkerSets, TheExpectedAnglesAreNotTrivial)
   EXPECT_GT(std::abs(e.at("RightHand") - e.at("LeftHand")), 20.0);
   EXPECT_GT(std::abs(e.at("RightKnee") - e.at("LeftKnee")), 0.5);
   EXPECT_LT(e.at("Waist"), -5.0);
+}
+
+// Codamotion's unilateral acquisition (CX1 User Guide p. 60): one leg, labels without "L." or
+// "R.", "the direction of travel is used to determine the side". The made subject's right leg
+// (standing) or left leg (20 degrees forward) under the guide's names.
+void CheckUnilateralCoda(bool right, const std::string& prefix)
+{
+  SCOPED_TRACE(std::string(right ? "right" : "left") + " leg " + prefix);
+  SetCase c{ "codamotion",
+    { { right ? RASIS : LASIS, "ASIS" }, { right ? RPSIS : LPSIS, "PSIS" },
+      { SACRUM, "Sac.Wand" }, { right ? RGT : LGT, "Hip" }, { right ? RKNEL : LKNEL, "Knee" },
+      { right ? RANKL : LANKL, "Ankle" }, { right ? RHEE : LHEE, "Heel" } },
+    {} };
+  auto take = MakeTake(c, prefix);
+  vtkNew<vtkMocapMotionIndex> index;
+  index->SetInputData(take);
+  const std::string explained = index->Explain(take);
+  const std::string other = right ? "LeftKnee" : "RightKnee";
+  EXPECT_NE(explained.find(other + ": missing (the leg with unsided labels is on the " +
+              (right ? "right" : "left") + ")"),
+    std::string::npos)
+    << explained;
+  mocap::testing::ExpectVTKMessages expect; // the missing rows
+  index->Update();
+  vtkImageData* out = index->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 9) << expect.Text();
+  EXPECT_EQ(vtkMocapTake::GetFieldString(out->GetFieldData(), "BodyMap"), "codamotion");
+  auto* angle = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Angle"));
+  // Independently: z forward from the PSIS to the ASIS, levelled (y up), x = y x z; the hip is
+  // the trochanter marker, the knee and the foot the single knee and ankle markers.
+  const auto p = Subject();
+  const V up(0, 1, 0);
+  V z = p[right ? RASIS : LASIS] - p[right ? RPSIS : LPSIS];
+  z = (z - z.dot(up) * up).normalized();
+  const V x = up.cross(z);
+  const V hip = p[right ? RGT : LGT];
+  const std::string s = right ? "Right" : "Left";
+  std::map<std::string, double> expected = {
+    { s + "Knee", Asin((p[right ? RKNEL : LKNEL] - hip).normalized().dot(x)) },
+    { s + "Foot", Asin((p[right ? RANKL : LANKL] - hip).normalized().dot(x)) }
+  };
+  for (int r = 0; r < 9; ++r)
+  {
+    const double value = angle->GetValue(r);
+    const auto it = expected.find(AllRows[r]);
+    EXPECT_EQ(std::isfinite(value), it != expected.end()) << AllRows[r] << " = " << value;
+    if (it != expected.end())
+    {
+      EXPECT_NEAR(value, it->second, 1e-6) << AllRows[r];
+    }
+  }
+}
+
+TEST(MotionIndexMarkerSets, CodamotionUnilateralLegGivesItsSidesRows)
+{
+  for (bool right : { true, false })
+  {
+    CheckUnilateralCoda(right, "");
+    CheckUnilateralCoda(right, "IS070607:");
+  }
 }
 
 TEST(MotionIndexMarkerSets, NoComputableRowIsAnError)
