@@ -3,7 +3,7 @@ target_link_libraries(mocap-editor PRIVATE
   MocapApplicationSupport MocapDisplaySupport
   MocapVTK::FiltersEditing MocapVTK::FiltersTemporal MocapVTK::FiltersMotionIndex
   MocapVTK::FiltersBody MocapVTK::RenderingSkeleton MocapVTK::RenderingIndex
-  MocapVTK::RenderingCharts
+  MocapVTK::RenderingCharts MocapVTK::IOHDF5
   VTK::RenderingCore VTK::RenderingContext2D VTK::InteractionStyle VTK::InteractionWidgets
   VTK::ChartsCore VTK::CommonSystem)
 vtk_module_autoinit(TARGETS mocap-editor

@@ -9,6 +9,7 @@
 #include "vtkMocapBodyMap.h"
 #include "vtkMocapChartExport.h"
 #include "vtkMocapEditList.h"
+#include "vtkMocapHDF5Reader.h"
 #include "vtkMocapIndexChart.h"
 #include "vtkMocapMotionIndex.h"
 #include "vtkMocapSkeleton.h"
@@ -21,6 +22,7 @@
 #include "vtkCamera.h"
 #include "vtkContextActor.h"
 #include "vtkContextScene.h"
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper.h"
 #include "vtkInteractorEventRecorder.h"
@@ -45,11 +47,13 @@
 #include "vtkActor2D.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <sys/resource.h>
 #include <thread>
 
 // Two Xlib functions, declared as <X11/Xlib.h> does (its macros, Status among them, would
@@ -79,6 +83,131 @@ const char* HelpText =
   "  h          show / hide these keys\n"
   "  q, Escape  quit\n"
   "mouse elsewhere: rotate (left), pan (middle), zoom (wheel)";
+
+// Reads the take on a thread of its own while the window runs (the take can take seconds): for
+// a long .h5 take first a preview (every k-th frame, vtkMocapHDF5Reader's FrameStride) so the
+// poses and the strip show at once, then the whole take. The thread uses only VTK objects it
+// made; main takes the results once Stage says they are there (polled by a repeating timer)
+// and never touches them before. Only this thread reads HDF5 while it runs.
+struct Loader
+{
+  std::string Path;
+  mocap::app::ReadOptions Options;
+  vtkIdType PreviewFrames = 20000; // a preview when the take has more than twice these
+  std::atomic<int> Stage{ 0 };     // 0 reading, 1 preview there, 2 take there (or failed)
+  std::atomic<double> Progress{ 0.0 };
+  // After the preview the thread waits until main has drawn it (the whole read would slow
+  // that down) and, with --play-loading, replayed the events.
+  std::atomic<bool> Hold{ true };
+  vtkSmartPointer<vtkPolyData> Preview;
+  int PreviewStride = 1;
+  vtkIdType TakeFrames = 0;
+  mocap::app::LoadedTake Read;
+  bool ReadOk = false;
+  std::string Error;
+  std::thread Worker;
+
+  Loader() = default;
+  ~Loader() { this->Join(); }
+  Loader(const Loader&) = delete;
+  Loader& operator=(const Loader&) = delete;
+  void Start() { this->Worker = std::thread([this] { this->Run(); }); }
+  void Join()
+  {
+    if (this->Worker.joinable())
+    {
+      this->Worker.join();
+    }
+  }
+
+private:
+  // The reader's progress, from this thread: only the number (main draws it).
+  class Progressed : public vtkCommand
+  {
+  public:
+    static Progressed* New() { return new Progressed; }
+    std::atomic<double>* Value = nullptr;
+    void Execute(vtkObject*, unsigned long event, void* data) override
+    {
+      if (event == vtkCommand::ProgressEvent && data)
+      {
+        this->Value->store(*static_cast<double*>(data));
+      }
+    }
+  };
+
+  void ReadPreview()
+  {
+    if (this->PreviewFrames <= 0 || mocap::app::Extension(this->Path) != "h5")
+    {
+      return;
+    }
+    vtkNew<vtkMocapHDF5Reader> reader;
+    reader->SetFileName(this->Path.c_str());
+    reader->SetTakeName(this->Options.TakeName.c_str());
+    mocap::app::ClearVTKError();
+    reader->UpdateInformation();
+    vtkIdType frames = 0;
+    int joints = 0;
+    double rate = 0.0, start = 0.0;
+    if (!vtkMocapTake::GetTakeInformation(
+          reader->GetOutputInformation(0), frames, joints, rate, start) ||
+      frames <= 2 * this->PreviewFrames)
+    {
+      return; // a short take (or one the whole read will explain): no preview
+    }
+    this->TakeFrames = frames;
+    const vtkIdType stride = (frames + this->PreviewFrames - 1) / this->PreviewFrames;
+    reader->SetFrameStride(static_cast<int>(stride));
+    reader->Update();
+    if (reader->GetErrorCode() == vtkErrorCode::NoError && mocap::app::LastVTKError().empty())
+    {
+      vtkNew<vtkPolyData> preview;
+      preview->ShallowCopy(reader->GetOutput());
+      this->Preview = preview;
+      this->PreviewStride = static_cast<int>(stride);
+    }
+  }
+
+  void Run()
+  {
+    try
+    {
+      this->ReadPreview();
+    }
+    catch (const std::bad_alloc&)
+    {
+      this->Preview = nullptr;
+    }
+    this->Stage.store(1);
+    while (this->Hold.load())
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    vtkNew<Progressed> progress;
+    progress->Value = &this->Progress;
+    try
+    {
+      this->ReadOk = mocap::app::ReadTake(this->Path, this->Options, this->Read, this->Error,
+        progress);
+    }
+    catch (const std::bad_alloc&)
+    {
+      this->ReadOk = false;
+      this->Error = this->Path + ": not enough memory to read it";
+    }
+    this->Stage.store(2);
+  }
+};
+
+// Process CPU time (user + system, every thread of this process) in seconds.
+double CPUSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
 
 // The editor's state and its pieces, shared by the interactor style and main.
 struct Editor
@@ -111,14 +240,19 @@ struct Editor
   // The window comes up first and the take is read after it, with its progress on the window;
   // until the take has arrived (Loaded) the keys only say that it is being read.
   bool Loaded = false;
-  bool ReadOk = false;
-  std::string ReadError;
-  mocap::app::LoadedTake Read;
+  // Before that, a long .h5 take's preview (every PreviewStride-th frame) can be shown and
+  // navigated (not edited).
+  bool Previewing = false;
+  int PreviewStride = 1;
+  Loader Load;
   double Time = 0.0;
   double Selection[2] = { 0.0, 0.0 };
   bool Playing = false;
   double PlayClock = 0.0;
   int Saves = 0;
+  bool Failed = false; // the take could not be read (e.Load.Error says why)
+  double ArriveSeconds = 0.0; // the take's hand-over: edit list, index, strip, views
+  bool EventsWhileReading = false; // --play-loading's events still to be replayed
 
   // The strip's plot area in pixels (see the layout in Build).
   double StripX0() const { return 110.0; }
@@ -157,9 +291,12 @@ struct Editor
   }
 
   // After an edit (or at the start): the take changed.
-  void TakeChanged()
+  void TakeChanged() { this->ShowTake(this->Edits->GetOutput()); }
+
+  // Show `take` (the edit list's output, or the preview while the take is read).
+  void ShowTake(vtkPolyData* take)
   {
-    this->Take = this->Edits->GetOutput();
+    this->Take = take;
     this->Skeleton->SetInputData(this->Take);
     this->View->FitToTake(this->Take);
     this->HasIndex = false;
@@ -167,10 +304,15 @@ struct Editor
     {
       this->Index->SetInputData(this->Take);
       this->Index->SetBodyMap(this->Map);
-      mocap::app::ClearVTKError();
+      // The reading thread may report through the same error text meanwhile: not used then.
+      const bool reading = this->Previewing;
+      if (!reading)
+      {
+        mocap::app::ClearVTKError();
+      }
       this->Index->Update();
       this->HasIndex = this->Index->GetOutput()->GetNumberOfPoints() > 0;
-      if (!this->HasIndex)
+      if (!this->HasIndex && !reading)
       {
         this->Say("no motion index: " + mocap::app::LastVTKError());
       }
@@ -328,10 +470,14 @@ struct Editor
     char text[512];
     const int steps = this->Edits->GetNumberOfSteps();
     std::string last = steps > 0 ? this->Edits->GetStepText(steps - 1) : std::string("none");
+    // The preview's frames are numbered as the take's (1 in PreviewStride of them).
+    const vtkIdType frame =
+      this->FrameAt(this->Time) * (this->Previewing ? this->PreviewStride : 1);
+    const vtkIdType frames = this->Previewing ? this->Load.TakeFrames : this->Frames();
     std::snprintf(text, sizeof(text),
-      "t = %.3f s  frame %lld / %lld   selection %s   edits %d (undo z%s)   last: %s%s",
-      this->Time, static_cast<long long>(this->FrameAt(this->Time)),
-      static_cast<long long>(this->Frames()),
+      "t = %.3f s  frame %lld / %lld%s   selection %s   edits %d (undo z%s)   last: %s%s",
+      this->Time, static_cast<long long>(frame), static_cast<long long>(frames),
+      this->Previewing ? " (preview)" : "",
       this->Selection[1] > this->Selection[0]
         ? (std::to_string(this->Selection[0]).substr(0, 6) + "-" +
             std::to_string(this->Selection[1]).substr(0, 6) + " s")
@@ -442,6 +588,8 @@ struct Editor
   }
 };
 
+bool Poll(Editor& e, bool& done);
+
 class EditorStyle : public vtkInteractorStyleTrackballCamera
 {
 public:
@@ -452,7 +600,7 @@ public:
   void OnLeftButtonDown() override
   {
     int* p = this->Interactor->GetEventPosition();
-    if (!this->E->Loaded && this->E->InStrip(p[0], p[1]))
+    if (!this->E->Loaded && !this->E->Previewing && this->E->InStrip(p[0], p[1]))
     {
       return; // nothing to select yet
     }
@@ -496,9 +644,23 @@ public:
     const char key = this->Interactor->GetKeyCode();
     const std::string sym = this->Interactor->GetKeySym() ? this->Interactor->GetKeySym() : "";
     Editor& e = *this->E;
-    if (!e.Loaded && key != 'q' && sym != "Escape" && key != 'h')
+    const bool edit = key == 'x' || key == 'c' || key == 'v' || key == 'z' || key == 'y' ||
+      key == 'f' || key == 's';
+    if (!e.Loaded && (key == 'q' || sym == "Escape"))
+    {
+      // Quit while the take is read: close the window now, do not wait for the read.
+      e.Window->Finalize();
+      std::fflush(stdout);
+      std::_Exit(0);
+    }
+    if (!e.Loaded && !e.Previewing && key != 'h')
     {
       e.Say("still reading " + e.Input + ": the keys work once the take is here");
+    }
+    else if (!e.Loaded && edit)
+    {
+      e.Say("still reading " + e.Input + " (1 frame in " + std::to_string(e.PreviewStride) +
+        " shown): edits once the whole take is here");
     }
     else if (key == ' ' || sym == "space")
     {
@@ -548,6 +710,16 @@ public:
   void OnTimer() override
   {
     Editor& e = *this->E;
+    bool done = false;
+    if (Poll(e, done))
+    {
+      this->Render();
+    }
+    if (e.Failed)
+    {
+      this->Interactor->TerminateApp();
+      return;
+    }
     if (!e.Playing)
     {
       return;
@@ -727,66 +899,104 @@ struct OpenDisplay
   OpenDisplay& operator=(const OpenDisplay&) = delete;
 };
 
-// The take has been read: hand it to the edit list and show it. False with e.ReadError when it
-// could not be read or edited.
+// The preview has arrived (main thread): show it, navigable but not editable.
+void ShowPreview(Editor& e)
+{
+  e.Previewing = true;
+  e.PreviewStride = e.Load.PreviewStride;
+  e.ShowTake(e.Load.Preview);
+  e.View->PlaceCamera(e.Scene3D, 0, e.Take, 0.9);
+  e.SetTime(e.Start());
+  e.Prepare();
+}
+
+// The take has been read (main thread, the reading thread joined): hand it to the edit list
+// and show it, at the preview's time and camera when there was one. False with e.Load.Error
+// when it could not be read or edited.
 bool Arrive(Editor& e)
 {
-  if (e.ReadOk && !e.Edits->SetSource(e.Read.Take, e.Read.Analog))
+  const auto arrived = std::chrono::steady_clock::now();
+  Loader& load = e.Load;
+  if (load.ReadOk && !e.Edits->SetSource(load.Read.Take, load.Read.Analog))
   {
-    e.ReadOk = false;
-    e.ReadError = e.Input + ": " + e.Edits->GetLastError();
+    load.ReadOk = false;
+    load.Error = e.Input + ": " + e.Edits->GetLastError();
   }
-  if (!e.ReadOk)
+  if (!load.ReadOk)
   {
     return false;
   }
-  e.Format = e.Read.Format;
-  e.Read = mocap::app::LoadedTake(); // the edit list holds the take now
+  e.Format = load.Read.Format;
+  load.Read = mocap::app::LoadedTake(); // the edit list holds the take now
+  load.Preview = nullptr;
+  const bool previewed = e.Previewing;
+  e.Previewing = false;
   e.Loaded = true;
   e.Message->SetInput("");
   e.Take = e.Edits->GetOutput();
-  e.Time = vtkMocapTake::GetStartTime(e.Take);
+  if (!previewed)
+  {
+    e.Time = vtkMocapTake::GetStartTime(e.Take);
+  }
   e.TakeChanged();
-  e.View->PlaceCamera(e.Scene3D, 0, e.Take, 0.9);
+  if (!previewed)
+  {
+    e.View->PlaceCamera(e.Scene3D, 0, e.Take, 0.9);
+  }
   e.SetTime(e.Time);
   if (!e.HasIndex)
   {
     e.Say("no motion index for this take (no body map casts its joints; --body-map FILE)");
   }
   e.Prepare();
+  e.ArriveSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count();
   return true;
 }
 
-// While the take is read: its progress on the window (at most ten times a second), and, in an
-// interactive session, the window's events (a key says the take is still being read).
-class ReadProgress : public vtkCommand
+// Main thread, often (the interactor's repeating timer, or the batch loop): the reading's
+// progress on the message line, the preview and then the take when they are there. Returns
+// true when the window should be drawn again; `done` when the reading is over (Failed: it
+// failed, with the reason in e.Load.Error).
+bool Poll(Editor& e, bool& done)
 {
-public:
-  static ReadProgress* New() { return new ReadProgress; }
-  Editor* E = nullptr;
-  vtkRenderWindowInteractor* Interactor = nullptr; // null: no events (timing runs, replays)
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  done = e.Loaded || e.Failed;
+  if (done)
   {
-    const auto now = std::chrono::steady_clock::now();
-    if (event != vtkCommand::ProgressEvent || !data ||
-        std::chrono::duration<double>(now - this->Last).count() < 0.1)
-    {
-      return;
-    }
-    this->Last = now;
-    const int percent = static_cast<int>(100.0 * *static_cast<double*>(data) + 0.5);
-    this->E->Message->SetInput(
-      ("reading " + this->E->Input + " ... " + std::to_string(percent) + " %").c_str());
-    if (this->Interactor)
-    {
-      this->Interactor->ProcessEvents();
-    }
-    this->E->Window->Render();
+    return false;
   }
-
-private:
-  std::chrono::steady_clock::time_point Last = std::chrono::steady_clock::now();
-};
+  const int stage = e.Load.Stage.load();
+  bool changed = false;
+  if (stage >= 1 && e.Load.Preview && !e.Previewing)
+  {
+    ShowPreview(e);
+    e.Window->Render(); // before the whole read goes on (Loader::Hold)
+  }
+  if (stage >= 1 && !e.EventsWhileReading)
+  {
+    e.Load.Hold = false;
+  }
+  if (stage == 2)
+  {
+    e.Load.Join();
+    done = true;
+    e.Failed = !Arrive(e);
+    return !e.Failed;
+  }
+  const int percent = static_cast<int>(100.0 * e.Load.Progress.load() + 0.5);
+  std::string text = "reading " + e.Input + " ... " + std::to_string(percent) + " %";
+  if (e.Previewing)
+  {
+    text += "  (1 frame in " + std::to_string(e.PreviewStride) +
+      " shown meanwhile; edits once it is read)";
+  }
+  if (text != e.Message->GetInput())
+  {
+    e.Message->SetInput(text.c_str());
+    changed = true;
+  }
+  return changed;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -797,7 +1007,8 @@ int main(int argc, char** argv)
                "the keys.",
     "mocap-editor");
   Editor e;
-  std::string size = "1280x800", play, screenshot, bodyMap;
+  std::string size = "1280x800", play, playLoading, screenshot, bodyMap;
+  vtkIdType previewFrames = 20000;
   mocap::app::ReadOptions options;
   bool quit = false;
   int scrub = 0;
@@ -808,6 +1019,13 @@ int main(int argc, char** argv)
   cli.add_option("--size", size, "window size WIDTHxHEIGHT (default 1280x800)");
   cli.add_option("--play", play,
     "replay recorded interaction (a vtkInteractorEventRecorder log), then exit");
+  cli.add_option("--play-loading", playLoading,
+    "with --play: replay this log first, while the take is still being read (after its "
+    "preview, if any), then wait for the take");
+  cli.add_option("--preview-frames", previewFrames,
+    "a .h5 take of more than twice N frames is first shown as every k-th frame, about N "
+    "frames, while the whole take is read (default 20000; 0: no preview)")
+    ->check(CLI::Range(static_cast<vtkIdType>(0), static_cast<vtkIdType>(1) << 40));
   cli.add_option("--screenshot", screenshot, "with --play: write the window as PNG at the end");
   cli.add_flag("--quit", quit, "open, draw once and exit (for timing)");
   cli.add_option("--scrub", scrub,
@@ -835,18 +1053,25 @@ int main(int argc, char** argv)
     {
       throw mocap::app::UsageError("-o needs an extension (.bvh, .c3d, .trc, .h5, .csv)");
     }
-    std::string playText;
-    if (!play.empty())
+    auto readLog = [](const std::string& path)
     {
-      std::ifstream in(play);
+      std::ifstream in(path);
       if (!in)
       {
-        throw mocap::app::InputError("cannot read the event log " + play);
+        throw mocap::app::InputError("cannot read the event log " + path);
       }
       std::stringstream all;
       all << in.rdbuf();
-      playText = all.str();
+      return all.str();
+    };
+    if (!playLoading.empty() && play.empty())
+    {
+      throw mocap::app::UsageError("--play-loading needs --play (the events once it is read)");
     }
+    const std::string playText = play.empty() ? "" : readLog(play);
+    // Never empty when given: EventsWhileReading below holds the reading thread for it.
+    const std::string playLoadingText =
+      playLoading.empty() ? "" : readLog(playLoading) + "\n";
     const auto opened = std::chrono::steady_clock::now();
     if (!bodyMap.empty() && !e.Map->ReadJSONFile(bodyMap.c_str()))
     {
@@ -879,7 +1104,7 @@ int main(int argc, char** argv)
     onSlide->SetClientData(&e);
     onSlide->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
       auto* editor = static_cast<Editor*>(data);
-      if (editor->Loaded)
+      if (editor->Loaded || editor->Previewing)
       {
         editor->SetTime(editor->SliderRep->GetValue());
       }
@@ -887,38 +1112,82 @@ int main(int argc, char** argv)
     e.Slider->AddObserver(vtkCommand::InteractionEvent, onSlide);
     e.Window->Render();
     const double shownSeconds = SecondsSince(opened);
+    const double shownCPU = CPUSeconds();
+    // The window is up: now the take, on a thread of its own (Loader), a long .h5 take's
+    // preview first.
+    e.Load.Path = e.Input;
+    e.Load.Options = options;
+    e.Load.PreviewFrames = previewFrames;
+    e.EventsWhileReading = !playLoadingText.empty();
+    e.Load.Start();
+    double previewSeconds = -1.0, previewCPU = -1.0;
+    if (batch)
     {
-      // The window is up: now the take (a one-hour take takes seconds).
-      vtkNew<ReadProgress> progress;
-      progress->E = &e;
-      progress->Interactor = batch ? nullptr : interactor.Get();
-      std::string error;
-      try
+      bool done = false;
+      while (true)
       {
-        e.ReadOk = mocap::app::ReadTake(e.Input, options, e.Read, error, progress);
+        const bool draw = Poll(e, done);
+        if (e.Previewing && previewSeconds < 0.0)
+        {
+          previewSeconds = SecondsSince(opened); // drawn by Poll
+          previewCPU = CPUSeconds();
+        }
+        if (e.Load.Stage.load() >= 1 && e.EventsWhileReading)
+        {
+          // --play-loading: these events while the take is still being read.
+          vtkNew<vtkInteractorEventRecorder> recorder;
+          recorder->SetInteractor(interactor);
+          recorder->ReadFromInputStringOn();
+          recorder->SetInputString(playLoadingText.c_str());
+          recorder->Play();
+          e.UpdateStatus();
+          std::printf("while reading (%s): %s\n",
+            e.Previewing ? ("preview, 1 frame in " + std::to_string(e.PreviewStride)).c_str()
+                         : "no preview",
+            e.Status->GetInput());
+          e.EventsWhileReading = false;
+          e.Load.Hold = false;
+        }
+        if (done)
+        {
+          break;
+        }
+        if (draw)
+        {
+          e.Window->Render();
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
-      catch (const std::bad_alloc&)
+      if (e.Failed)
       {
-        e.ReadOk = false;
-        error = e.Input + ": not enough memory to read it";
+        throw mocap::app::InputError(e.Load.Error);
       }
-      e.ReadError = error;
     }
     const double readSeconds = SecondsSince(opened);
-    if (!Arrive(e))
+    const double readCPU = CPUSeconds();
+    if (batch)
     {
-      throw mocap::app::InputError(e.ReadError);
+      e.Window->Render();
     }
-    const double preparedSeconds = SecondsSince(opened);
-    e.Window->Render();
     const double openSeconds = SecondsSince(opened);
     if (quit)
     {
-      std::printf("window shown in %.3f s (display ready %.3f); %s (%lld frames) read by %.3f "
-                  "s; editable in %.3f s (edit list, index and views %.3f, render %.3f)\n",
-                  shownSeconds, displaySeconds, e.Input.c_str(), static_cast<long long>(e.Frames()),
-                  readSeconds, openSeconds, preparedSeconds - readSeconds,
-                  openSeconds - preparedSeconds);
+      std::printf("window shown in %.3f s (display ready %.3f); ", shownSeconds, displaySeconds);
+      if (previewSeconds >= 0.0)
+      {
+        std::printf("preview (1 frame in %d) shown in %.3f s; ", e.Load.PreviewStride,
+          previewSeconds);
+      }
+      std::printf("%s (%lld frames) read and editable in %.3f s (of which edit list, index "
+                  "and views %.3f; then first render %.3f)\n",
+        e.Input.c_str(), static_cast<long long>(e.Frames()), readSeconds, e.ArriveSeconds,
+        openSeconds - readSeconds);
+      std::printf("cpu (this process, all threads): %.3f s to the window, ", shownCPU);
+      if (previewCPU >= 0.0)
+      {
+        std::printf("%.3f s to the preview, ", previewCPU);
+      }
+      std::printf("%.3f s to editable, %.3f s with the first render\n", readCPU, CPUSeconds());
     }
     if (quit)
     {
@@ -962,7 +1231,12 @@ int main(int argc, char** argv)
         static_cast<long long>(e.Frames()));
       return;
     }
-    interactor->CreateRepeatingTimer(33);
+    interactor->CreateRepeatingTimer(33); // playback, and Poll while the take is read
     interactor->Start();
+    e.Load.Join();
+    if (e.Failed)
+    {
+      throw mocap::app::InputError(e.Load.Error);
+    }
   });
 }

@@ -103,8 +103,168 @@ bool ReadDecimal(h5::Id d, const h5::DatasetShape& shape, vtkDataArray* array, i
     h5::DecodeDecimal(deltas.get(), shape.Rows, shape.Columns, exponents, out, threads, error);
 }
 
+// Which frames of a per-frame array are kept (FrameStride): frames 0, Stride, 2 Stride, ...
+// of Frames frames, each RowsPerFrame rows of the dataset (the joints for point data, 1 for a
+// per-frame field-data array). Stride 1 or RowsPerFrame 0: the whole array.
+struct Striding
+{
+  std::int64_t Stride = 1;
+  std::int64_t Frames = 0;
+  std::int64_t RowsPerFrame = 0; // -1: a field-data array, per frame or not (PerFrame)
+  std::int64_t Joints = 0;
+  bool Active() const { return this->Stride > 1 && this->RowsPerFrame > 0; }
+  std::int64_t KeptFrames() const { return (this->Frames + this->Stride - 1) / this->Stride; }
+  std::int64_t KeptRows() const { return this->KeptFrames() * this->RowsPerFrame; }
+};
+
+// Rows per block for a strided read: the dataset's chunk rows (so each chunk is inflated once),
+// a whole number of frames.
+std::uint64_t BlockRows(h5::Id d, std::int64_t rowsPerFrame)
+{
+  std::uint64_t rows = 1 << 16;
+  h5::Handle dcpl(H5Dget_create_plist(d));
+  hsize_t chunk[2] = { 0, 0 };
+  if (dcpl.Valid() && H5Pget_layout(dcpl.Get()) == H5D_CHUNKED &&
+    H5Pget_chunk(dcpl.Get(), 2, chunk) >= 1 && chunk[0] > 0)
+  {
+    rows = chunk[0];
+  }
+  const auto frame = static_cast<std::uint64_t>(std::max<std::int64_t>(1, rowsPerFrame));
+  return std::max<std::uint64_t>(1, (rows + frame - 1) / frame) * frame;
+}
+
+// The kept frames' rows of a numeric dataset (rows x columns) into `out`, as `nativeType`: a
+// block of whole chunks at a time (a block without a kept frame is not read), the kept rows
+// copied out. (One strided hyperslab selection was slower: HDF5 builds a span per frame.)
+bool ReadNumericStrided(h5::Id d, h5::Id nativeType, const h5::DatasetShape& shape,
+  const Striding& s, void* out, std::string& error)
+{
+  const std::uint64_t columns = shape.Columns;
+  const std::uint64_t rowsPerFrame = static_cast<std::uint64_t>(s.RowsPerFrame);
+  const std::uint64_t stride = static_cast<std::uint64_t>(s.Stride);
+  const std::uint64_t blockRows = BlockRows(d, s.RowsPerFrame);
+  const std::size_t rowBytes = H5Tget_size(nativeType) * columns;
+  std::vector<unsigned char> block(static_cast<std::size_t>(blockRows) * rowBytes);
+  auto* to = static_cast<unsigned char*>(out);
+  h5::Handle fileSpace(H5Dget_space(d));
+  for (std::uint64_t row0 = 0; row0 < shape.Rows; row0 += blockRows)
+  {
+    const std::uint64_t rows = std::min(blockRows, shape.Rows - row0);
+    const std::uint64_t first = (row0 / rowsPerFrame + stride - 1) / stride * stride;
+    if (first * rowsPerFrame >= row0 + rows)
+    {
+      continue; // no kept frame in this block
+    }
+    const hsize_t start[2] = { row0, 0 };
+    const hsize_t count[2] = { rows, columns };
+    h5::Handle memorySpace(H5Screate_simple(2, count, nullptr));
+    if (!fileSpace.Valid() || !memorySpace.Valid() ||
+      H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+      H5Dread(d, nativeType, memorySpace.Get(), fileSpace.Get(), H5P_DEFAULT, block.data()) < 0)
+    {
+      error = "cannot read rows " + std::to_string(row0) + " to " + std::to_string(row0 + rows) +
+        ": " + h5::ErrorScope::Message();
+      return false;
+    }
+    for (std::uint64_t f = first; f * rowsPerFrame < row0 + rows; f += stride)
+    {
+      std::copy_n(block.data() + (f * rowsPerFrame - row0) * rowBytes, rowsPerFrame * rowBytes,
+        to + (f / stride) * rowsPerFrame * rowBytes);
+    }
+  }
+  return true;
+}
+
+// Format 1.1's decimal encoding, kept frames only: the deltas run down all rows, so every row
+// is read, a block of rows at a time (the running sums carried into each block's first row),
+// and only the kept rows are stored.
+bool ReadDecimalStrided(h5::Id d, const h5::DatasetShape& shape, const Striding& s,
+  vtkDataArray* array, std::string& error)
+{
+  std::vector<std::int64_t> exponents;
+  if (!h5::ReadInt64ListAttribute(d, h5::schema::DecimalExponents, exponents,
+        static_cast<std::size_t>(shape.Columns), error))
+  {
+    return false;
+  }
+  const std::uint64_t columns = shape.Columns;
+  const std::uint64_t rowsPerFrame = static_cast<std::uint64_t>(s.RowsPerFrame);
+  const std::uint64_t blockRows = BlockRows(d, s.RowsPerFrame);
+  std::vector<std::int64_t> deltas(static_cast<std::size_t>(blockRows * columns));
+  std::vector<double> decoded(deltas.size());
+  std::vector<std::uint64_t> running(static_cast<std::size_t>(columns), 0);
+  auto* out = static_cast<double*>(array->GetVoidPointer(0));
+  h5::Handle fileSpace(H5Dget_space(d));
+  for (std::uint64_t row0 = 0; row0 < shape.Rows; row0 += blockRows)
+  {
+    const std::uint64_t rows = std::min(blockRows, shape.Rows - row0);
+    const hsize_t start[2] = { row0, 0 };
+    const hsize_t count[2] = { rows, columns };
+    h5::Handle memorySpace(H5Screate_simple(2, count, nullptr));
+    if (!fileSpace.Valid() || !memorySpace.Valid() ||
+      H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+      H5Dread(d, H5T_NATIVE_INT64, memorySpace.Get(), fileSpace.Get(), H5P_DEFAULT,
+        deltas.data()) < 0)
+    {
+      error = "cannot read rows " + std::to_string(row0) + " to " + std::to_string(row0 + rows) +
+        ": " + h5::ErrorScope::Message();
+      return false;
+    }
+    // Unsigned sums: no overflow on damaged data (DecodeDecimal then rejects the value).
+    for (std::uint64_t c = 0; c < columns; ++c)
+    {
+      deltas[c] = static_cast<std::int64_t>(running[c] + static_cast<std::uint64_t>(deltas[c]));
+      std::uint64_t sum = 0;
+      for (std::uint64_t r = 0; r < rows; ++r)
+      {
+        sum += static_cast<std::uint64_t>(deltas[r * columns + c]);
+      }
+      running[c] = sum;
+    }
+    if (!h5::DecodeDecimal(deltas.data(), rows, columns, exponents, decoded.data(), 1, error))
+    {
+      return false;
+    }
+    const std::uint64_t frame0 = row0 / rowsPerFrame;
+    const std::uint64_t stride = static_cast<std::uint64_t>(s.Stride);
+    for (std::uint64_t f = (frame0 + stride - 1) / stride * stride;
+         f * rowsPerFrame < row0 + rows; f += stride)
+    {
+      std::copy_n(decoded.data() + (f * rowsPerFrame - row0) * columns, rowsPerFrame * columns,
+        out + (f / stride) * rowsPerFrame * columns);
+    }
+  }
+  return true;
+}
+
+// The kept frames of any array read whole (strings, bits, a one-column layout).
+vtkSmartPointer<vtkAbstractArray> KeepFrames(vtkAbstractArray* source, const Striding& s)
+{
+  auto kept = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+  kept->SetNumberOfComponents(source->GetNumberOfComponents());
+  kept->SetNumberOfTuples(static_cast<vtkIdType>(s.KeptRows()));
+  vtkIdType to = 0;
+  for (std::int64_t f = 0; f < s.Frames; f += s.Stride)
+  {
+    for (std::int64_t r = 0; r < s.RowsPerFrame; ++r)
+    {
+      kept->SetTuple(to++, static_cast<vtkIdType>(f * s.RowsPerFrame + r), source);
+    }
+  }
+  return kept;
+}
+
+// Whether field-data array `link` of `tuples` tuples has one tuple per frame (FrameStride).
+bool PerFrame(const std::string& link, std::int64_t tuples, const Striding& s)
+{
+  return tuples == s.Frames &&
+    (s.Frames != s.Joints || link == "BVH:Motion" || link == mocap::arrays::FrameTimes ||
+      link == mocap::arrays::FrameNumbers);
+}
+
 bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
-               const char* expectedWhat, LoadedArray& out, int threads, std::string& error)
+  const char* expectedWhat, LoadedArray& out, int threads, std::string& error,
+  Striding strided = Striding())
 {
   auto fail = [&](const std::string& message)
   {
@@ -136,6 +296,17 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     return fail("implausible components " + std::to_string(components) + ", tuples " +
                 std::to_string(tuples) + " or values " + std::to_string(values));
   }
+  if (strided.RowsPerFrame < 0)
+  {
+    strided.RowsPerFrame = PerFrame(link, tuples, strided) ? 1 : 0;
+  }
+  if (strided.Active() && tuples != strided.Frames * strided.RowsPerFrame)
+  {
+    return fail("has " + std::to_string(tuples) + " tuples, not " +
+      std::to_string(strided.RowsPerFrame) + " per frame of " + std::to_string(strided.Frames));
+  }
+  // The values this array holds in memory: the kept frames' only when strided.
+  const vtkIdType kept = strided.Active() ? strided.KeptRows() * components : values;
   // Format 1.1: what this reader does not know is refused by name, never misread.
   std::string derived;
   std::string encoding;
@@ -164,7 +335,7 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     }
     try
     {
-      out.Array = NewNumericArray(VTK_DOUBLE, static_cast<int>(components), values);
+      out.Array = NewNumericArray(VTK_DOUBLE, static_cast<int>(components), kept);
     }
     catch (const std::bad_alloc&)
     {
@@ -191,13 +362,15 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     vtkSmartPointer<vtkDataArray> array;
     try
     {
-      array = NewNumericArray(VTK_DOUBLE, static_cast<int>(components), values);
+      array = NewNumericArray(VTK_DOUBLE, static_cast<int>(components), kept);
     }
     catch (const std::bad_alloc&)
     {
       return fail("not enough memory for " + std::to_string(values) + " values");
     }
-    if (values > 0 && !ReadDecimal(d, shape, array, threads, why))
+    if (values > 0 &&
+      !(strided.Active() ? ReadDecimalStrided(d, shape, strided, array, why)
+                         : ReadDecimal(d, shape, array, threads, why)))
     {
       return fail(why);
     }
@@ -284,10 +457,13 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     }
     else
     {
+      // Strided: only the kept rows are read (the array's own two-dimensional layout).
+      const bool rows = strided.Active() && whole;
       vtkSmartPointer<vtkDataArray> array;
       try
       {
-        array = NewNumericArray(static_cast<int>(type), static_cast<int>(components), values);
+        array = NewNumericArray(
+          static_cast<int>(type), static_cast<int>(components), rows ? kept : values);
       }
       catch (const std::bad_alloc&)
       {
@@ -297,7 +473,9 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
       {
         return fail("has unsupported vtk_data_type " + std::to_string(type));
       }
-      if (values > 0 && !h5::ReadNumericDataset(d, nativeType, array->GetVoidPointer(0), why, threads))
+      if (values > 0 &&
+        !(rows ? ReadNumericStrided(d, nativeType, shape, strided, array->GetVoidPointer(0), why)
+               : h5::ReadNumericDataset(d, nativeType, array->GetVoidPointer(0), why, threads)))
       {
         return fail(why);
       }
@@ -305,6 +483,10 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     }
   }
 
+  if (strided.Active() && out.Array->GetNumberOfValues() != kept)
+  {
+    out.Array = KeepFrames(out.Array, strided); // read whole (strings, bits, one column)
+  }
   if (h5::HasAttribute(d, h5::schema::Name))
   {
     std::string name;
@@ -353,7 +535,8 @@ int AttributeTypeFromName(const std::string& name)
 // of derived (format 1.1) arrays, still to be computed, go to `derived`.
 bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTuples,
                     const char* expectedWhat, vtkFieldData* fd, int threads, std::string& error,
-                    std::vector<std::string>* derived = nullptr)
+                    std::vector<std::string>* derived = nullptr,
+                    const Striding& strided = Striding())
 {
   h5::ErrorScope quiet;
   H5O_info_t info;
@@ -375,7 +558,8 @@ bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTupl
   std::set<std::int64_t> indices;
   for (std::size_t i = 0; i < links.size(); ++i)
   {
-    if (!ReadArray(group.Get(), links[i], expectedTuples, expectedWhat, arrays[i], threads, error))
+    if (!ReadArray(
+          group.Get(), links[i], expectedTuples, expectedWhat, arrays[i], threads, error, strided))
     {
       error = std::string("group '") + groupName + "', " + error;
       return false;
@@ -501,6 +685,7 @@ void vtkMocapHDF5Reader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TakeName: " << (this->TakeName ? this->TakeName : "") << "\n";
+  os << indent << "FrameStride: " << this->FrameStride << "\n";
   os << indent << "CurrentTakeName: " << this->CurrentTakeName << "\n";
   os << indent << "Takes in file: " << this->TakeNames->GetNumberOfValues() << "\n";
 }
@@ -593,9 +778,10 @@ bool vtkMocapHDF5Reader::ReadInformation(const std::string& fileName, TakeInform
   {
     return this->Fail(vtkErrorCode::FileFormatError, error);
   }
-  information.Frames = static_cast<vtkIdType>(frames);
+  const std::int64_t stride = this->FrameStride;
+  information.Frames = static_cast<vtkIdType>((frames + stride - 1) / stride);
   information.Joints = static_cast<int>(joints);
-  information.FrameRate = DoubleAttribute(group.Get(), h5::schema::FrameRate, 0.0);
+  information.FrameRate = DoubleAttribute(group.Get(), h5::schema::FrameRate, 0.0) / stride;
   information.StartTime = DoubleAttribute(group.Get(), h5::schema::StartTime, 0.0);
   return true;
 }
@@ -625,10 +811,20 @@ bool vtkMocapHDF5Reader::ReadTake(
   }
   const vtkIdType points = frames * joints;
   const int threads = this->GetEffectiveThreads();
+  // FrameStride: the kept frames of the points and point data (joints rows per frame) and of
+  // the per-frame field-data arrays.
+  Striding perPoint;
+  perPoint.Stride = this->FrameStride;
+  perPoint.Frames = frames;
+  perPoint.Joints = joints;
+  perPoint.RowsPerFrame = joints;
+  Striding perField = perPoint;
+  perField.RowsPerFrame = -1;
+  const std::int64_t keptFrames = perPoint.KeptFrames();
 
   LoadedArray coordinates;
   if (!ReadArray(group.Get(), h5::schema::Points, points,
-                 "the take declares frames x joints =", coordinates, threads, error))
+                 "the take declares frames x joints =", coordinates, threads, error, perPoint))
   {
     error = where + error;
     return false;
@@ -647,17 +843,32 @@ bool vtkMocapHDF5Reader::ReadTake(
   std::vector<std::string> derived;
   if (!ReadArrayGroup(group.Get(), h5::schema::PointData, points,
                       "the take declares frames x joints =", take->GetPointData(), threads,
-                      error, &derived))
+                      error, &derived, perPoint))
   {
     error = where + error;
     return false;
   }
   this->UpdateProgress(0.7);
-  if (!ReadArrayGroup(
-        group.Get(), h5::schema::FieldData, -1, "", take->GetFieldData(), threads, error))
+  if (!ReadArrayGroup(group.Get(), h5::schema::FieldData, -1, "", take->GetFieldData(), threads,
+        error, nullptr, perField))
   {
     error = where + error;
     return false;
+  }
+  if (this->FrameStride > 1)
+  {
+    // In place, so the arrays keep their written order.
+    const double k = this->FrameStride;
+    for (const auto& scaled : { std::make_pair(mocap::arrays::FrameRate, 1.0 / k),
+           std::make_pair("BVH:FrameTime", k) })
+    {
+      auto* array = vtkDataArray::SafeDownCast(
+        take->GetFieldData()->GetAbstractArray(scaled.first));
+      if (array && array->GetNumberOfTuples() == 1 && array->GetNumberOfComponents() == 1)
+      {
+        array->SetTuple1(0, array->GetTuple1(0) * scaled.second);
+      }
+    }
   }
   this->UpdateProgress(0.8);
   // Format 1.1: points and Orientation recomputed from the BVH channels, both or neither.
@@ -681,14 +892,14 @@ bool vtkMocapHDF5Reader::ReadTake(
     error = where + "is not a sound take: " + invalid;
     return false;
   }
-  if (vtkMocapTake::GetNumberOfFrames(take) != frames)
+  if (vtkMocapTake::GetNumberOfFrames(take) != keptFrames)
   {
     error = where + "declares " + std::to_string(frames) + " frames but its arrays hold " +
       std::to_string(vtkMocapTake::GetNumberOfFrames(take));
     return false;
   }
 
-  if (H5Lexists(group.Get(), h5::schema::Analog, H5P_DEFAULT) > 0)
+  if (this->FrameStride == 1 && H5Lexists(group.Get(), h5::schema::Analog, H5P_DEFAULT) > 0)
   {
     h5::Handle analogGroup(H5Gopen2(group.Get(), h5::schema::Analog, H5P_DEFAULT));
     std::int64_t rows = 0;
@@ -731,5 +942,6 @@ bool vtkMocapHDF5Reader::ReadData(
 std::string vtkMocapHDF5Reader::GetSettingsKey()
 {
   return this->Superclass::GetSettingsKey() +
-    "|TakeName=" + std::string(this->TakeName ? this->TakeName : "");
+    "|TakeName=" + std::string(this->TakeName ? this->TakeName : "") +
+    "|FrameStride=" + std::to_string(this->FrameStride);
 }

@@ -21,7 +21,16 @@
  * the file and the problem, sets ErrorCode, and leaves both outputs empty. Every dataset's
  * declared size is checked before anything is allocated for it.
  *
- * Settings: FileName (vtkMocapTakeReader), TakeName (""), OutputUnits ("" keeps the take's).
+ * FrameStride (1): read only every FrameStride-th frame (frames 0, k, 2k, ...), e.g. a quick
+ * preview of a long take. Every per-frame array (points and point data; field-data arrays with
+ * one tuple per frame, such as `BVH:Motion`, `FrameTimes`, `FrameNumbers`) keeps those frames,
+ * the frame rate (attribute, information key and `FrameRate`) is divided by k, and a format
+ * 1.1 BVH take's points and orientations are computed for those frames only. The stored
+ * datasets are read in blocks of rows, so memory is about the strided take's, not the whole
+ * take's. The analog table is left empty. 1 reads every frame.
+ *
+ * Settings: FileName (vtkMocapTakeReader), TakeName (""), FrameStride (1), OutputUnits (""
+ * keeps the take's).
  */
 #ifndef vtkMocapHDF5Reader_h
 #define vtkMocapHDF5Reader_h
@@ -46,6 +55,12 @@ public:
   /// The take to read; "" (the default) reads the first take in the file.
   vtkSetStringMacro(TakeName);
   vtkGetStringMacro(TakeName);
+  ///@}
+
+  ///@{
+  /// Read every FrameStride-th frame only (1, the default: every frame). See the class notes.
+  vtkSetClampMacro(FrameStride, int, 1, 1 << 30);
+  vtkGetMacro(FrameStride, int);
   ///@}
 
   /// The names of the takes in the file, in the order they were written (after
@@ -75,6 +90,7 @@ protected:
   std::string GetSettingsKey() override;
 
   char* TakeName = nullptr;
+  int FrameStride = 1;
 
 private:
   vtkMocapHDF5Reader(const vtkMocapHDF5Reader&) = delete;

@@ -165,6 +165,60 @@ class MocapEditor(unittest.TestCase):
             self.assertNotEqual(hashlib.sha256(f1.read()).hexdigest(),
                                 hashlib.sha256(f2.read()).hexdigest())
 
+    def run_loading(self, take, loading, events, *extra):
+        """--play-loading: `loading` replayed while the take is still being read (the reading
+        thread waits for it after the preview), then `events` once it is there."""
+        logs = []
+        for name, lines in (("loading.log", loading), ("events.log", events)):
+            logs.append(os.path.join(self.dir, name))
+            with open(logs[-1], "w") as f:
+                f.write("# mocap-editor test events\n" + "\n".join(lines) + "\n")
+        return subprocess.run([EDITOR, take, "--size", f"{W}x{H}", "--play-loading", logs[0],
+                               "--play", logs[1]] + list(extra), capture_output=True,
+                              text=True, env=self.env, timeout=600)
+
+    def test_events_while_a_long_take_is_read(self):
+        # 01_01 as .h5; --preview-frames 500 makes it "long": 1 frame in 6 (459 frames) is
+        # shown first. While the take is read a click on the strip moves the cursor there and
+        # an edit key is refused; once it is read the same drag, cut and save as always work.
+        take = os.path.join(self.dir, "take.h5")
+        c = subprocess.run([os.path.join(BIN, "mocap-convert"), SAMPLE, take],
+                           capture_output=True, text=True)
+        self.assertEqual(c.returncode, 0, c.stderr)
+        out = os.path.join(self.dir, "edited.h5")
+        click = [f"LeftButtonPressEvent {x_of(10.0)} {Y} 0 0 0 0 0",
+                 f"LeftButtonReleaseEvent {x_of(10.0)} {Y} 0 0 0 0 0"]
+        r = self.run_loading(take, click + [key("x")], drag(5.0, 7.0) + [key("x"), key("s")],
+                             "--preview-frames", "500", "-o", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        line = [l for l in r.stdout.splitlines() if l.startswith("while reading")]
+        self.assertEqual(len(line), 1, r.stdout)
+        self.assertIn("(preview, 1 frame in 6): t = ", line[0])
+        self.assertIn(" / 2752 (preview)", line[0])  # numbered as the take's frames
+        t = float(line[0].split("t = ")[1].split()[0])
+        self.assertAlmostEqual(t, 10.0, delta=0.1)  # the preview's frame nearest 10 s
+        frame = int(line[0].split("  frame ")[1].split()[0])
+        self.assertEqual(frame % 6, 0)
+        self.assertAlmostEqual(frame, 1200, delta=12)
+        self.assertIn("edits 0", line[0])
+        self.assertIn("edits once the whole take is here", r.stderr)
+        # Then the whole take: the drag and cut of test_drag_cut_undo_save, saved.
+        self.assertIn("edits 1, saves 1", r.stdout, r.stdout + r.stderr)
+        removed = FRAMES - int(r.stdout.split("frames")[-1])
+        self.assertTrue(240 - 10 <= removed <= 241 + 10, removed)
+        self.assertIn("frames           %d" % (FRAMES - removed), self.info(out))
+
+    def test_events_while_a_short_take_is_read(self):
+        # No preview (a .bvh): keys say the take is still being read, clicks do nothing.
+        r = self.run_loading(SAMPLE, [f"LeftButtonPressEvent {x_of(10.0)} {Y} 0 0 0 0 0",
+                                      f"LeftButtonReleaseEvent {x_of(10.0)} {Y} 0 0 0 0 0",
+                                      key("x")], [key("c")])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("while reading (no preview): t = 0.000 s  frame 0 / 0", r.stdout)
+        self.assertIn("the keys work once the take is here", r.stderr)
+        self.assertIn("select a range on the strip first", r.stderr)  # c, once it is read
+        self.assertIn("edits 0, saves 0, frames 2752", r.stdout)
+
     def test_bad_file(self):
         r = subprocess.run([EDITOR, os.path.join(self.dir, "none.bvh"), "--quit"],
                            capture_output=True, text=True, env=self.env, timeout=120)

@@ -15,6 +15,7 @@ unset DISPLAY # the figures start their own Xvfb, as on a headless server
 take10=$work/take10.bvh
 [ -f "$take10" ] || "$build/bin/mocap-edit" Data/01_01.bvh "$take10" trim 0:1200 > /dev/null
 for i in $(seq 1 "$copies"); do ln -sf "$(realpath "$take10")" "$work/takes/take$i.bvh"; done
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 python3 - "$build" "$work" "$runs" "$copies" <<'PY'
 import os, statistics, subprocess, sys, time
 build, work, runs, copies = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
@@ -47,9 +48,12 @@ big=$work/hour.bvh
   python3 Testing/Benchmarks/make_big_bvh.py Data/01_01.bvh "$big" 432000
   "$build/bin/mocap-convert" "$big" "$work/hour.h5"
 }
-for f in "$work/hour.h5" "$big"; do
+# The editor: open (window, the preview of a long .h5 take, the whole take read and editable;
+# wall and CPU of the process) and scrub, on the hour take and on CMU 01_01.
+for f in "$work/hour.h5" "$big" Data/01_01.bvh; do
   [ -f "$f" ] || continue
   for r in $(seq 1 "$runs"); do
-    "$build/bin/mocap-editor" "$f" --quit --scrub 300 --size 1280x800
+    echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+    "$build/bin/mocap-editor" "$f" --quit --scrub 300 --size 1280x800 2> /dev/null
   done
 done

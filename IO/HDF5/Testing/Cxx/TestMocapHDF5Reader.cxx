@@ -11,6 +11,8 @@
 
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -407,4 +409,114 @@ TEST(MocapHDF5Reader, UnknownDerivationOrEncodingIsRefused)
     H5Fclose(file);
   }
   Contains(ReadFails(path), "cannot recompute its points and orientations from the BVH channels");
+}
+
+namespace
+{
+// The frames 0, stride, 2 stride, ... of `array` (rowsPerFrame tuples per frame), by hand.
+vtkSmartPointer<vtkAbstractArray> EveryKthFrame(
+  vtkAbstractArray* array, vtkIdType frames, vtkIdType rowsPerFrame, vtkIdType stride)
+{
+  auto kept = vtkSmartPointer<vtkAbstractArray>::Take(array->NewInstance());
+  kept->SetName(array->GetName());
+  kept->SetNumberOfComponents(array->GetNumberOfComponents());
+  for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+  {
+    if (array->GetComponentName(c))
+    {
+      kept->SetComponentName(c, array->GetComponentName(c));
+    }
+  }
+  for (vtkIdType f = 0; f < frames; f += stride)
+  {
+    for (vtkIdType r = 0; r < rowsPerFrame; ++r)
+    {
+      kept->InsertNextTuple(f * rowsPerFrame + r, array);
+    }
+  }
+  return kept;
+}
+
+// Reads `path` whole and with FrameStride `stride`; the strided take must be the whole take's
+// frames 0, stride, 2 stride, ..., array by array and byte for byte, at rate / stride.
+void ExpectStridedRead(const std::string& path, int stride)
+{
+  SCOPED_TRACE(path + ", stride " + std::to_string(stride));
+  vtkNew<vtkMocapHDF5Reader> whole, strided;
+  whole->SetFileName(path.c_str());
+  whole->Update();
+  strided->SetFileName(path.c_str());
+  strided->SetFrameStride(stride);
+  strided->UpdateInformation();
+  vtkPolyData* a = whole->GetOutput();
+  const vtkIdType frames = vtkMocapTake::GetNumberOfFrames(a);
+  const vtkIdType joints = vtkMocapTake::GetNumberOfJoints(a);
+  const vtkIdType kept = (frames + stride - 1) / stride;
+  EXPECT_EQ(strided->GetOutputInformation(0)->Get(vtkMocapTake::NUMBER_OF_FRAMES()), kept);
+  strided->Update();
+  ASSERT_EQ(strided->GetErrorCode(), vtkErrorCode::NoError);
+  vtkPolyData* b = strided->GetOutput();
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(b), kept);
+  ASSERT_EQ(vtkMocapTake::GetNumberOfJoints(b), joints);
+  EXPECT_EQ(vtkMocapTake::GetFrameRate(b), vtkMocapTake::GetFrameRate(a) / stride);
+  EXPECT_EQ(vtkMocapTake::GetStartTime(b), vtkMocapTake::GetStartTime(a));
+  EXPECT_EQ(CompareArrays(b->GetPoints()->GetData(),
+              EveryKthFrame(a->GetPoints()->GetData(), frames, joints, stride)),
+    "");
+  ASSERT_EQ(b->GetPointData()->GetNumberOfArrays(), a->GetPointData()->GetNumberOfArrays());
+  for (int i = 0; i < a->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = a->GetPointData()->GetAbstractArray(i);
+    EXPECT_EQ(CompareArrays(b->GetPointData()->GetAbstractArray(i),
+                EveryKthFrame(array, frames, joints, stride)),
+      "");
+  }
+  int perFrame = 0;
+  ASSERT_EQ(b->GetFieldData()->GetNumberOfArrays(), a->GetFieldData()->GetNumberOfArrays());
+  for (int i = 0; i < a->GetFieldData()->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = a->GetFieldData()->GetAbstractArray(i);
+    const std::string name = array->GetName() ? array->GetName() : "";
+    if (name == "FrameRate" || name == "BVH:FrameTime")
+    {
+      continue; // checked above / scaled
+    }
+    const bool frameArray = array->GetNumberOfTuples() == frames;
+    perFrame += frameArray;
+    EXPECT_EQ(CompareArrays(b->GetFieldData()->GetAbstractArray(i),
+                frameArray ? EveryKthFrame(array, frames, 1, stride).Get() : array),
+      "")
+      << name;
+  }
+  EXPECT_GE(perFrame, 1); // BVH:Motion, or the hand-made take's per-frame int array
+}
+} // namespace
+
+// FrameStride: every k-th frame, bit for bit, of a format 1.1 BVH take (decimal channels read
+// in blocks across chunk boundaries, points and orientations recomputed for the kept frames)
+// and of a take with arrays of every kind (bits, strings, several numeric types, NaNs).
+TEST(MocapHDF5Reader, FrameStrideKeepsEveryKthFrame)
+{
+  vtkNew<vtkMocapBVHReader> bvh;
+  bvh->SetFileName((std::string(MOCAP_HDF5_TEST_DATA) + "/cmu-01_01-30.bvh").c_str());
+  bvh->Update();
+  const std::string compact = TemporaryFile("stride_bvh.h5");
+  vtkNew<vtkMocapHDF5Writer> writer;
+  writer->SetInputData(bvh->GetOutput());
+  writer->SetFileName(compact.c_str());
+  writer->SetChunkFrames(4);
+  ASSERT_EQ(writer->Write(), 1);
+  const std::string plain = WriteGoodFile("stride_extras.h5", 40, 3);
+  for (int stride : { 1, 2, 3, 7, 29, 30, 31 })
+  {
+    ExpectStridedRead(compact, stride);
+    ExpectStridedRead(plain, stride);
+  }
+  // The 30 frames at stride 4: frames 0, 4, ..., 28 at 30 Hz.
+  vtkNew<vtkMocapHDF5Reader> reader;
+  reader->SetFileName(compact.c_str());
+  reader->SetFrameStride(4);
+  reader->Update();
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 8);
+  EXPECT_DOUBLE_EQ(vtkMocapTake::GetFrameRate(reader->GetOutput()), 30.0);
 }
