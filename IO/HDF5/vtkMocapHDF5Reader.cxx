@@ -118,8 +118,9 @@ struct Striding
 };
 
 // Rows per block for a strided read: the dataset's chunk rows (so each chunk is inflated once),
-// a whole number of frames.
-std::uint64_t BlockRows(h5::Id d, std::int64_t rowsPerFrame)
+// at most the dataset's rows and about 64 MB of 8-byte values (a damaged file's chunk size is
+// not trusted), a whole number of frames.
+std::uint64_t BlockRows(h5::Id d, const h5::DatasetShape& shape, std::int64_t rowsPerFrame)
 {
   std::uint64_t rows = 1 << 16;
   h5::Handle dcpl(H5Dget_create_plist(d));
@@ -129,6 +130,10 @@ std::uint64_t BlockRows(h5::Id d, std::int64_t rowsPerFrame)
   {
     rows = chunk[0];
   }
+  const std::uint64_t limit =
+    (std::uint64_t(64) << 20) / 8 / std::max<std::uint64_t>(1, shape.Columns);
+  rows = std::min(
+    { rows, std::max<std::uint64_t>(1, shape.Rows), std::max<std::uint64_t>(1, limit) });
   const auto frame = static_cast<std::uint64_t>(std::max<std::int64_t>(1, rowsPerFrame));
   return std::max<std::uint64_t>(1, (rows + frame - 1) / frame) * frame;
 }
@@ -142,7 +147,7 @@ bool ReadNumericStrided(h5::Id d, h5::Id nativeType, const h5::DatasetShape& sha
   const std::uint64_t columns = shape.Columns;
   const std::uint64_t rowsPerFrame = static_cast<std::uint64_t>(s.RowsPerFrame);
   const std::uint64_t stride = static_cast<std::uint64_t>(s.Stride);
-  const std::uint64_t blockRows = BlockRows(d, s.RowsPerFrame);
+  const std::uint64_t blockRows = BlockRows(d, shape, s.RowsPerFrame);
   const std::size_t rowBytes = H5Tget_size(nativeType) * columns;
   std::vector<unsigned char> block(static_cast<std::size_t>(blockRows) * rowBytes);
   auto* to = static_cast<unsigned char*>(out);
@@ -189,7 +194,7 @@ bool ReadDecimalStrided(h5::Id d, const h5::DatasetShape& shape, const Striding&
   }
   const std::uint64_t columns = shape.Columns;
   const std::uint64_t rowsPerFrame = static_cast<std::uint64_t>(s.RowsPerFrame);
-  const std::uint64_t blockRows = BlockRows(d, s.RowsPerFrame);
+  const std::uint64_t blockRows = BlockRows(d, shape, s.RowsPerFrame);
   std::vector<std::int64_t> deltas(static_cast<std::size_t>(blockRows * columns));
   std::vector<double> decoded(deltas.size());
   std::vector<std::uint64_t> running(static_cast<std::size_t>(columns), 0);
