@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -1505,8 +1506,8 @@ bool ResolveFunctionalCentres(const TakeView& view, BodyMap& map, const Eigen::V
       u.Fit = fit;
       u.Proximal = ps.Names;
       u.Distal = ps.Distal;
-      u.A = a;
-      u.B = b;
+      u.A = std::move(a); // not used below
+      u.B = std::move(b);
     }
     PositionSource fixed;
     fixed.Type = PositionSource::Fixed;
