@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 
 #include <unistd.h>
 
@@ -18,6 +19,7 @@ namespace
 {
 std::string ProgramName = "mocap";
 std::string LastError;
+std::mutex LastErrorMutex; // mocap-editor reads a take on a second thread
 
 // VTK messages look like "ERROR: In file.cxx, line 73\nvtkClass (0x1234): the message\n\n";
 // keep only "the message".
@@ -50,6 +52,7 @@ public:
     {
       return;
     }
+    const std::lock_guard<std::mutex> lock(LastErrorMutex);
     if (LastError.empty())
     {
       LastError = message;
@@ -67,11 +70,13 @@ vtkStandardNewMacro(OneLineOutputWindow);
 
 std::string LastVTKError()
 {
+  const std::lock_guard<std::mutex> lock(LastErrorMutex);
   return LastError;
 }
 
 void ClearVTKError()
 {
+  const std::lock_guard<std::mutex> lock(LastErrorMutex);
   LastError.clear();
 }
 
