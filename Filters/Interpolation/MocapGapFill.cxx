@@ -138,6 +138,15 @@ private:
   }
   void Linear(int j, long long first, long long last, Eigen::Matrix3Xd& out) const;
   void Bezier(int j, long long first, long long last, double alpha, Eigen::Matrix3Xd& out) const;
+  void Bezier(int j, long long first, long long last, double alpha0, double alpha3,
+              Eigen::Matrix3Xd& out) const;
+  /// The measured samples of joint j nearest the gap first..last, up to `perSide` each side.
+  void SplineKnots(int j, long long first, long long last, const Hidden& h, int perSide,
+                   std::vector<double>& x, Eigen::MatrixXd& y) const;
+  /// The velocities (per frame) of the data at the bounds s = first - 1 and e = last + 1: the
+  /// slopes there of the not-a-knot spline through the measured samples (Bezier alpha = auto).
+  void EndVelocities(int j, long long first, long long last, const Hidden& h, Vec3& v0,
+                     Vec3& v3) const;
   void Spline(int j, long long first, long long last, const Hidden& h, bool pchip,
               Eigen::Matrix3Xd& out) const;
   bool Rigid(int j, long long first, long long last, const Hidden& h, Eigen::Matrix3Xd& out,
@@ -203,18 +212,23 @@ void Filler::Linear(int j, long long first, long long last, Eigen::Matrix3Xd& ou
 void Filler::Bezier(int j, long long first, long long last, double alpha,
                     Eigen::Matrix3Xd& out) const
 {
+  this->Bezier(j, first, last, alpha, alpha, out);
+}
+
+void Filler::Bezier(int j, long long first, long long last, double alpha0, double alpha3,
+                    Eigen::Matrix3Xd& out) const
+{
   const long long s = first - 1, e = last + 1;
   for (long long k = first; k <= last; ++k)
   {
     out.col(k - first) = BezierPoint(this->P(s - 1, j), this->P(s, j), this->P(e, j),
-                                     this->P(e + 1, j), alpha, T01(k, s, e));
+                                     this->P(e + 1, j), alpha0, alpha3, T01(k, s, e));
   }
 }
 
-void Filler::Spline(int j, long long first, long long last, const Hidden& h, bool pchip,
-                    Eigen::Matrix3Xd& out) const
+void Filler::SplineKnots(int j, long long first, long long last, const Hidden& h, int perSide,
+                         std::vector<double>& x, Eigen::MatrixXd& y) const
 {
-  const int perSide = pchip ? 2 : SplineKnotsPerSide;
   std::vector<long long> before, after;
   for (long long f = first - 1; f >= 0 && static_cast<int>(before.size()) < perSide; --f)
   {
@@ -230,7 +244,7 @@ void Filler::Spline(int j, long long first, long long last, const Hidden& h, boo
       after.push_back(f);
     }
   }
-  std::vector<double> x;
+  x.clear();
   x.reserve(before.size() + after.size());
   for (auto it = before.rbegin(); it != before.rend(); ++it)
   {
@@ -240,11 +254,19 @@ void Filler::Spline(int j, long long first, long long last, const Hidden& h, boo
   {
     x.push_back(static_cast<double>(f));
   }
-  Eigen::MatrixXd y(x.size(), 3);
+  y.resize(static_cast<Eigen::Index>(x.size()), 3);
   for (std::size_t i = 0; i < x.size(); ++i)
   {
     y.row(static_cast<Eigen::Index>(i)) = this->P(static_cast<long long>(x[i]), j).transpose();
   }
+}
+
+void Filler::Spline(int j, long long first, long long last, const Hidden& h, bool pchip,
+                    Eigen::Matrix3Xd& out) const
+{
+  std::vector<double> x;
+  Eigen::MatrixXd y;
+  this->SplineKnots(j, first, last, h, pchip ? 2 : SplineKnotsPerSide, x, y);
   std::vector<double> xs;
   for (long long k = first; k <= last; ++k)
   {
@@ -260,6 +282,20 @@ void Filler::Spline(int j, long long first, long long last, const Hidden& h, boo
     NotAKnotSpline(x, y, xs, values);
   }
   out = values.transpose();
+}
+
+void Filler::EndVelocities(int j, long long first, long long last, const Hidden& h, Vec3& v0,
+                           Vec3& v3) const
+{
+  std::vector<double> x;
+  Eigen::MatrixXd y;
+  this->SplineKnots(j, first, last, h, SplineKnotsPerSide, x, y);
+  const std::vector<double> ends = { static_cast<double>(first - 1),
+                                     static_cast<double>(last + 1) };
+  Eigen::MatrixXd values, slopes;
+  NotAKnotSpline(x, y, ends, values, &slopes);
+  v0 = slopes.row(0).transpose();
+  v3 = slopes.row(1).transpose();
 }
 
 std::vector<int> Filler::KnownThroughout(int j, long long a, long long b) const
@@ -1290,7 +1326,14 @@ void Filler::Fill(Method method, int j, long long first, long long last, const H
       const long long s = first - 1, e = last + 1;
       if (this->S.Alpha == AlphaMode::Auto)
       {
-        alpha = ContinuousAlpha(s, e);
+        // One alpha per end: the velocity of the data at s (at e) projected on the paper's
+        // tangent direction p0 - p0' (p3' - p3), see ContinuousAlpha.
+        Vec3 v0, v3;
+        this->EndVelocities(j, first, last, h, v0, v3);
+        const double a0 = ContinuousAlpha(this->P(s, j) - this->P(s - 1, j), v0, s, e);
+        const double a3 = ContinuousAlpha(this->P(e + 1, j) - this->P(e, j), v3, s, e);
+        this->Bezier(j, first, last, a0, a3, out);
+        return;
       }
       else if (this->S.Alpha == AlphaMode::Fit)
       {
@@ -1383,8 +1426,15 @@ Eigen::Vector3d BezierPoint(const Eigen::Vector3d& p0prev, const Eigen::Vector3d
                             const Eigen::Vector3d& p3, const Eigen::Vector3d& p3next, double alpha,
                             double t)
 {
-  const Vec3 p1 = p0 + alpha * (p0 - p0prev);
-  const Vec3 p2 = p3 + alpha * (p3 - p3next);
+  return BezierPoint(p0prev, p0, p3, p3next, alpha, alpha, t);
+}
+
+Eigen::Vector3d BezierPoint(const Eigen::Vector3d& p0prev, const Eigen::Vector3d& p0,
+                            const Eigen::Vector3d& p3, const Eigen::Vector3d& p3next,
+                            double alpha0, double alpha3, double t)
+{
+  const Vec3 p1 = p0 + alpha0 * (p0 - p0prev);
+  const Vec3 p2 = p3 + alpha3 * (p3 - p3next);
   const double u = 1.0 - t;
   return u * u * u * p0 + 3.0 * u * u * t * p1 + 3.0 * u * t * t * p2 + t * t * t * p3;
 }
@@ -1419,10 +1469,14 @@ Eigen::Quaterniond MinimalRotation(const Eigen::Vector3d& from, const Eigen::Vec
 }
 
 bool NotAKnotSpline(const std::vector<double>& x, const Eigen::MatrixXd& y,
-                    const std::vector<double>& xs, Eigen::MatrixXd& out)
+                    const std::vector<double>& xs, Eigen::MatrixXd& out, Eigen::MatrixXd* slopes)
 {
   const auto n = static_cast<Eigen::Index>(x.size());
   out.resize(static_cast<Eigen::Index>(xs.size()), y.cols());
+  if (slopes)
+  {
+    slopes->setZero(static_cast<Eigen::Index>(xs.size()), y.cols());
+  }
   if (n < 2 || y.rows() != n)
   {
     return false;
@@ -1490,6 +1544,12 @@ bool NotAKnotSpline(const std::vector<double>& x, const Eigen::MatrixXd& y,
     const double A = (x[i + 1] - v) / h, B = 1.0 - A;
     out.row(static_cast<Eigen::Index>(q)) = A * y.row(i) + B * y.row(i + 1) +
       ((A * A * A - A) * M.row(i) + (B * B * B - B) * M.row(i + 1)) * (h * h / 6.0);
+    if (slopes)
+    {
+      // d/dv of the above (dA/dv = -1/h, dB/dv = 1/h).
+      slopes->row(static_cast<Eigen::Index>(q)) = (y.row(i + 1) - y.row(i)) / h +
+        ((1.0 - 3.0 * A * A) * M.row(i) + (3.0 * B * B - 1.0) * M.row(i + 1)) * (h / 6.0);
+    }
   }
   return true;
 }

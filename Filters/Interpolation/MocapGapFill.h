@@ -39,7 +39,7 @@ constexpr int MethodCount = 7;
 enum class AlphaMode : int
 {
   Given = 0, ///< the value Settings::Alpha (the paper shows 5 and 10)
-  Auto,      ///< alpha = (e - s) / 3: velocity continuous at both ends (see the docs)
+  Auto,      ///< one alpha per end: the data's velocity there (the spline's), see the docs
   Fit        ///< least squares over stretches of the take's own measured data, hidden
 };
 
@@ -143,11 +143,30 @@ MOCAPVTKFILTERSINTERPOLATION_EXPORT Eigen::Vector3d BezierPoint(const Eigen::Vec
                                                                 const Eigen::Vector3d& p3,
                                                                 const Eigen::Vector3d& p3next,
                                                                 double alpha, double t);
-/// The alpha that makes the Bezier's velocity equal the measured one at both ends of a gap
-/// bounded by frames s and e: (e - s) / 3.
+/// The same with one alpha per end: p1 = p0 + alpha0 (p0 - p0prev), p2 = p3 + alpha3 (p3 - p3next).
+MOCAPVTKFILTERSINTERPOLATION_EXPORT Eigen::Vector3d BezierPoint(const Eigen::Vector3d& p0prev,
+                                                                const Eigen::Vector3d& p0,
+                                                                const Eigen::Vector3d& p3,
+                                                                const Eigen::Vector3d& p3next,
+                                                                double alpha0, double alpha3,
+                                                                double t);
+/// The alpha that makes the Bezier's velocity equal the one-frame differences p0 - p0' and
+/// p3' - p3 at the ends of a gap bounded by frames s and e: (e - s) / 3.
 inline double ContinuousAlpha(long long s, long long e)
 {
   return static_cast<double>(e - s) / 3.0;
+}
+/**
+ * The alpha of one end of a gap bounded by frames s and e (AlphaMode::Auto): the Bezier's
+ * velocity there, 3 alpha d / (e - s) per frame, is the least-squares match to the data's
+ * velocity `v` (per frame): alpha = (e - s) / 3 * (v . d) / (d . d), `d` the paper's tangent
+ * direction (p0 - p0' at s, p3' - p3 at e). d = 0: (e - s) / 3 (alpha then does not matter).
+ */
+inline double ContinuousAlpha(const Eigen::Vector3d& d, const Eigen::Vector3d& v, long long s,
+                              long long e)
+{
+  const double dd = d.squaredNorm();
+  return ContinuousAlpha(s, e) * (dd > 0.0 ? v.dot(d) / dd : 1.0);
 }
 /// Shortest-path spherical linear interpolation; t = 0 gives q0, t = 1 gives q1 (or -q1).
 MOCAPVTKFILTERSINTERPOLATION_EXPORT Eigen::Quaterniond Slerp(const Eigen::Quaterniond& q0,
@@ -160,13 +179,15 @@ MOCAPVTKFILTERSINTERPOLATION_EXPORT Eigen::Quaterniond MinimalRotation(const Eig
 
 /**
  * Interpolate one coordinate series `y` at `xs` by a not-a-knot cubic spline through the knots
- * (x, y) (x strictly increasing; 2 knots: a line, 3: the parabola). Returns false when fewer
- * than 2 knots are given.
+ * (x, y) (x strictly increasing; 2 knots: a line, 3: the parabola); `slopes`, when given,
+ * receives the spline's first derivatives at `xs`. Returns false when fewer than 2 knots are
+ * given.
  */
 MOCAPVTKFILTERSINTERPOLATION_EXPORT bool NotAKnotSpline(const std::vector<double>& x,
                                                         const Eigen::MatrixXd& y,
                                                         const std::vector<double>& xs,
-                                                        Eigen::MatrixXd& out);
+                                                        Eigen::MatrixXd& out,
+                                                        Eigen::MatrixXd* slopes = nullptr);
 /// The same with Fritsch-Carlson monotone piecewise cubic Hermite (PCHIP, SciPy's end rule).
 MOCAPVTKFILTERSINTERPOLATION_EXPORT bool Pchip(const std::vector<double>& x,
                                                const Eigen::MatrixXd& y,

@@ -15,8 +15,9 @@
  *
  * Settings (defaults):
  * - Method: Auto (0), Bezier, Linear, CubicSpline, Pchip, Rigid, Pca (mocap::interp::Method).
- * - AlphaMode: Given (0), Auto (1, the default: alpha = (e - s)/3, velocity continuous),
- *   Fit (2); Alpha 5 (used when AlphaMode is Given).
+ * - AlphaMode: Given (0), Auto (1, the default: one alpha per end, the Bezier's velocity
+ *   there the least-squares match to the data's), Fit (2); Alpha 5 (used when AlphaMode is
+ *   Given).
  * - MaxGap: 0 frames (no limit).
  * - RestoreSegmentLengths: on. CorrectOrientations: on.
  * - UseBodyMap: on. A sensor rig (a take without `JointParents` whose body map,

@@ -1,6 +1,7 @@
 """End-to-end tests of mocap-fill (Documentation/Interpolation.md): gaps blanked in a TRC made
 from the sample take are filled, checked against the hidden truth and against the formulas
-computed here with numpy (linear, the paper's Bezier); the report, the Valid flags (through
+computed here with numpy (linear, the paper's Bezier, alpha = auto from an independent spline);
+the report, the Valid flags (through
 mocap-info), the boundary rules, the exit-status contract (0 success, 1 bad input, 2 bad usage),
 messages that name the file, atomic output and the refusal to overwrite the input."""
 import csv
@@ -62,6 +63,61 @@ def bezier(p0prev, p0, p3, p3next, alpha, t):
             + t ** 3 * p3)
 
 
+def not_a_knot_slopes(x, y, at):
+    """Slopes at `at` of the not-a-knot cubic spline through (x, y) (y: n x 3), solved here as
+    one dense system for the pieces' polynomial coefficients: interpolation at both ends of each
+    piece, first and second derivatives continuous at the inner knots, the third continuous at
+    the second and the last-but-one knots."""
+    n = len(x)
+    rows, rhs = [], []
+
+    def row(piece, values):
+        r = np.zeros(4 * (n - 1))
+        for i, v in values:
+            r[4 * piece + i] = v
+        return r
+
+    for i in range(n - 1):  # piece i: c0 + c1 u + c2 u^2 + c3 u^3, u = x - x[i]
+        h = x[i + 1] - x[i]
+        rows += [row(i, [(0, 1)]), row(i, [(0, 1), (1, h), (2, h * h), (3, h ** 3)])]
+        rhs += [y[i], y[i + 1]]
+    for i in range(n - 2):
+        h = x[i + 1] - x[i]
+        for d in (1, 2):
+            left = [(1, 1), (2, 2 * h), (3, 3 * h * h)] if d == 1 else [(2, 2), (3, 6 * h)]
+            r = row(i, left)
+            r[4 * (i + 1) + d] = -1 if d == 1 else -2
+            rows.append(r)
+            rhs.append(np.zeros(3))
+    for i in (0, n - 3):
+        r = row(i, [(3, 1)])
+        r[4 * (i + 1) + 3] = -1
+        rows.append(r)
+        rhs.append(np.zeros(3))
+    c = np.linalg.solve(np.array(rows), np.array(rhs))
+    out = []
+    for v in at:
+        i = min(max(int(np.searchsorted(x, v, side="right")) - 1, 0), n - 2)
+        u = v - x[i]
+        out.append(c[4 * i + 1] + 2 * c[4 * i + 2] * u + 3 * c[4 * i + 3] * u * u)
+    return out
+
+
+def bezier_auto(p, k, s, e):
+    """The Bezier with alpha = auto (Documentation/Interpolation.md): per end, the data's
+    velocity (the spline's slope through the 40 measured samples each side) projected on the
+    paper's tangent direction, alpha = (e - s) / 3 * v.d / d.d."""
+    x = np.array(list(range(s - 39, s + 1)) + list(range(e, e + 40)), dtype=float)
+    v0, v3 = not_a_knot_slopes(x, p[x.astype(int)], [s, e])
+    d0, d3 = p[s] - p[s - 1], p[e + 1] - p[e]
+    a0 = (e - s) / 3 * v0.dot(d0) / d0.dot(d0)
+    a3 = (e - s) / 3 * v3.dot(d3) / d3.dot(d3)
+    p1, p2 = p[s] + a0 * d0, p[e] - a3 * d3
+    t = (k - s) / (e - s)
+    return ((1 - t) ** 3 * p[s] + 3 * (1 - t) ** 2 * t * p1 + 3 * (1 - t) * t ** 2 * p2
+            + t ** 3 * p[e])
+
+
 # LeftLeg (the knee) frames 600..619, RightHand 1000..1039, Head 0..4 (at the start of the take).
 GAPS = [("LeftLeg", 600, 619), ("RightHand", 1000, 1039), ("Head", 0, 4)]
 
@@ -97,9 +153,7 @@ class FillTake(unittest.TestCase):
                  lambda p, k, s, e: p[s] + (k - s) / (e - s) * (p[e] - p[s])),
                 (("--method", "bezier", "--alpha", "5"),
                  lambda p, k, s, e: bezier(p[s - 1], p[s], p[e], p[e + 1], 5.0, (k - s) / (e - s))),
-                (("--method", "bezier"),  # alpha = auto: (e - s) / 3
-                 lambda p, k, s, e: bezier(p[s - 1], p[s], p[e], p[e + 1], (e - s) / 3,
-                                           (k - s) / (e - s)))):
+                (("--method", "bezier"), bezier_auto)):
             with self.subTest(options=options):
                 _, path = self.fill(*options)
                 names, filled = read_trc(path)

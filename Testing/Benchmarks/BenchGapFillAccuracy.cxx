@@ -357,6 +357,50 @@ int main(int argc, char** argv)
         std::sort(affected[b].begin(), affected[b].end());
         affected[b].erase(std::unique(affected[b].begin(), affected[b].end()), affected[b].end());
       }
+      // The floor of the paper's form: per gap, the two alphas (one per end) that minimise the
+      // error against the hidden truth. The Bezier is linear in them, b = base + a0 g0 + a3 g3,
+      // so they solve a 2 x 2 least-squares problem.
+      double alphaFloorSquares = 0.0;
+      long long alphaFloorSamples = 0;
+      for (const auto& gaps : batches)
+      {
+        for (const auto& g : gaps)
+        {
+          auto x = [&](long long f)
+          {
+            return Eigen::Vector3d(positions.data() + 3 * (f * J + g.Joint));
+          };
+          const long long s0 = g.First - 1, e0 = g.Last + 1;
+          const Eigen::Vector3d p0 = x(s0), p3 = x(e0), d0 = p0 - x(s0 - 1), d3 = p3 - x(e0 + 1);
+          Eigen::Matrix2d n = Eigen::Matrix2d::Zero();
+          Eigen::Vector2d r = Eigen::Vector2d::Zero();
+          std::vector<Eigen::Vector3d> base, g0, g3;
+          for (long long k = g.First; k <= g.Last; ++k)
+          {
+            const double t = static_cast<double>(k - s0) / static_cast<double>(e0 - s0), u = 1 - t;
+            base.push_back((u * u * u + 3 * u * u * t) * p0 + (3 * u * t * t + t * t * t) * p3);
+            g0.push_back(3 * u * u * t * d0);
+            g3.push_back(3 * u * t * t * d3);
+            const Eigen::Vector3d res = x(k) - base.back();
+            n(0, 0) += g0.back().squaredNorm();
+            n(0, 1) += g0.back().dot(g3.back());
+            n(1, 1) += g3.back().squaredNorm();
+            r(0) += g0.back().dot(res);
+            r(1) += g3.back().dot(res);
+          }
+          n(1, 0) = n(0, 1);
+          const Eigen::Vector2d a = n.completeOrthogonalDecomposition().solve(r);
+          for (std::size_t i = 0; i < base.size(); ++i)
+          {
+            const Eigen::Vector3d err =
+              base[i] + a(0) * g0[i] + a(1) * g3[i] - x(g.First + static_cast<long long>(i));
+            alphaFloorSquares += err.squaredNorm() * mmPerUnit * mmPerUnit;
+            ++alphaFloorSamples;
+          }
+        }
+      }
+      const double alphaFloorRmse =
+        std::sqrt(alphaFloorSquares / static_cast<double>(std::max<long long>(1, alphaFloorSamples)));
       auto wanted = [&](int v)
       {
         return only.empty() || v == 5 ||
@@ -533,8 +577,9 @@ int main(int argc, char** argv)
       };
       char line[512];
       std::snprintf(
-        line, sizeof line, "| %s | %d | %s | %s | %s (%s) | %.3g | %s | %s, %s |\n", name.c_str(),
-        L, ratio(wanted(bezierAuto), rmseOf(bezierAuto), splineRmse).c_str(),
+        line, sizeof line, "| %s | %d | %s | %.3g | %s | %s (%s) | %.3g | %s | %s, %s |\n",
+        name.c_str(), L, ratio(wanted(bezierAuto), rmseOf(bezierAuto), splineRmse).c_str(),
+        alphaFloorRmse / splineRmse,
         ratio(wanted(autoV), rmseOf(autoV), splineRmse).c_str(),
         ratio(wanted(autoV) && best >= 0, rmseOf(autoV), best >= 0 ? rmseOf(best) : 1.0).c_str(),
         best >= 0 ? Variants[best].Name : "-", oracleRmse / splineRmse,
@@ -544,9 +589,9 @@ int main(int argc, char** argv)
       std::fflush(stdout);
     }
   }
-  std::printf("\n| take | gap | bezier a=auto / spline | auto / spline | auto / best single "
-              "(best single) | oracle / spline | auto / oracle | joint-angle RMSE deg (spline, "
-              "auto) |\n|---|---|---|---|---|---|---|---|\n%s",
+  std::printf("\n| take | gap | bezier a=auto / spline | bezier floor / spline | auto / spline | "
+              "auto / best single (best single) | oracle / spline | auto / oracle | joint-angle "
+              "RMSE deg (spline, auto) |\n|---|---|---|---|---|---|---|---|---|\n%s",
               summary.c_str());
   return failures ? 1 : 0;
 }

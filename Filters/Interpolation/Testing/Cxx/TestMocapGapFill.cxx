@@ -118,8 +118,9 @@ TEST(MocapGapFill, BezierGivenAlphaInTheTake)
 
 TEST(MocapGapFill, AutoAlphaKeepsConstantVelocity)
 {
-  // alpha = (e - s)/3 makes the Bezier's end velocities the measured ones, so a straight line
-  // at constant speed comes back exactly; alpha = 5 overshoots.
+  // On a straight line at constant speed the data's velocity is the one-frame difference, so
+  // alpha = auto is (e - s)/3 at both ends and the line comes back exactly; alpha = 5
+  // overshoots.
   auto line = [](long long f, int)
   {
     return Eigen::Vector3d(2.0 * f + 1, -f, 0.5 * f);
@@ -136,6 +137,75 @@ TEST(MocapGapFill, AutoAlphaKeepsConstantVelocity)
   fixed.Hide(0, 10, 17);
   Fill(fixed, Method::Bezier, mocap::interp::AlphaMode::Given, 5.0);
   EXPECT_GT((fixed.P(12, 0) - line(12, 0)).norm(), 1.0);
+}
+
+TEST(MocapGapFill, AutoAlphaPerEndFromTheDataVelocity)
+{
+  // x(f) = f^2, gap 11..13 bounded by s = 10, e = 14 (e - s = 4). The spline through the
+  // measured samples is the parabola itself, so the data's velocities are 2s = 20 and 2e = 28
+  // per frame; the one-frame differences are d0 = 100 - 81 = 19 and d3 = 225 - 196 = 29.
+  // alpha0 = 4/3 * 20/19 = 80/57, alpha3 = 4/3 * 28/29 = 112/87: p1 = 100 + 80/3, p2 = 196 -
+  // 112/3, the Bezier's end velocities 3 (p1 - p0) / 4 = 20 and 3 (p3 - p2) / 4 = 28, and the
+  // cubic with these ends is the parabola: 121, 144, 169 come back. One alpha (e - s)/3 = 4/3
+  // for both ends gives p1 = 100 + 76/3, p2 = 196 - 116/3 and b(1/2) = (100 + 3 p1 + 3 p2 +
+  // 196) / 8 = 143 at frame 12.
+  auto parabola = [](long long f, int) { return Eigen::Vector3d(double(f * f), 0, 0); };
+  Track track(30, 1, parabola);
+  track.Hide(0, 11, 13);
+  Fill(track, Method::Bezier);
+  EXPECT_NEAR(track.P(11, 0).x(), 121.0, 1e-9);
+  EXPECT_NEAR(track.P(12, 0).x(), 144.0, 1e-9);
+  EXPECT_NEAR(track.P(13, 0).x(), 169.0, 1e-9);
+  const Eigen::Vector3d x(1, 0, 0);
+  EXPECT_NEAR(mocap::interp::ContinuousAlpha(19 * x, 20 * x, 10, 14), 80.0 / 57.0, 1e-14);
+  EXPECT_NEAR(mocap::interp::ContinuousAlpha(29 * x, 28 * x, 10, 14), 112.0 / 87.0, 1e-14);
+  const Eigen::Vector3d p0(100, 0, 0), p3(196, 0, 0), p0prev(81, 0, 0), p3next(225, 0, 0);
+  EXPECT_NEAR(mocap::interp::BezierPoint(p0prev, p0, p3, p3next, 4.0 / 3.0, 0.5).x(), 143.0,
+              1e-12);
+
+  // In the plane, (f, f^2 / 20): at s = 10 the velocity is (1, 1) but d0 = p(10) - p(9) =
+  // (1, 0.95); the Bezier can only scale d0, and the least-squares scale of its velocity is
+  // alpha0 = 4/3 * (v . d0) / (d0 . d0) = 4/3 * 1.95 / 1.9025. At e = 14: v = (1, 1.4), d3 =
+  // p(15) - p(14) = (1, 1.45), alpha3 = 4/3 * 3.03 / 3.1025. The fill is the paper's Bezier
+  // with these two alphas, and nearer the curve than with (e - s)/3 at both ends.
+  auto curve = [](long long f, int) { return Eigen::Vector3d(double(f), f * f / 20.0, 0); };
+  Track plane(30, 1, curve);
+  plane.Hide(0, 11, 13);
+  Fill(plane, Method::Bezier);
+  const double a0 = 4.0 / 3.0 * 1.95 / 1.9025, a3 = 4.0 / 3.0 * 3.03 / 3.1025;
+  double perEnd = 0.0, single = 0.0;
+  for (long long k = 11; k <= 13; ++k)
+  {
+    const double t = (k - 10) / 4.0;
+    const Eigen::Vector3d expected =
+      mocap::interp::BezierPoint(curve(9, 0), curve(10, 0), curve(14, 0), curve(15, 0), a0, a3, t);
+    EXPECT_LT((plane.P(k, 0) - expected).norm(), 1e-9) << k;
+    perEnd += (plane.P(k, 0) - curve(k, 0)).squaredNorm();
+    single += (mocap::interp::BezierPoint(curve(9, 0), curve(10, 0), curve(14, 0), curve(15, 0),
+                                          4.0 / 3.0, t) -
+               curve(k, 0))
+                .squaredNorm();
+  }
+  EXPECT_LT(perEnd, 0.5 * single);
+}
+
+TEST(MocapGapFill, SplineSlopes)
+{
+  // The not-a-knot spline reproduces a cubic, so its slopes are the cubic's: 3x^2 - 2.
+  std::vector<double> x = { 0, 1, 2, 4, 5, 7 };
+  Eigen::MatrixXd y(6, 1);
+  for (int i = 0; i < 6; ++i)
+  {
+    y(i, 0) = x[i] * x[i] * x[i] - 2.0 * x[i];
+  }
+  const std::vector<double> at = { 0.0, 1.5, 4.0, 6.0, 7.0 };
+  Eigen::MatrixXd values, slopes;
+  ASSERT_TRUE(mocap::interp::NotAKnotSpline(x, y, at, values, &slopes));
+  for (std::size_t i = 0; i < at.size(); ++i)
+  {
+    EXPECT_NEAR(values(i, 0), at[i] * at[i] * at[i] - 2.0 * at[i], 1e-9) << at[i];
+    EXPECT_NEAR(slopes(i, 0), 3.0 * at[i] * at[i] - 2.0, 1e-9) << at[i];
+  }
 }
 
 TEST(MocapGapFill, SplineReproducesCubicsAndPchipLines)
