@@ -88,6 +88,9 @@ struct PcaModel
   /// predictors' stacked coordinates (Gain 3 x 3np: the components' fit, unscaled).
   Eigen::Vector3d Offset;
   Eigen::Matrix<double, 3, Eigen::Dynamic> Gain;
+  /// The same map on the predictors' coordinates themselves, the centroid folded in: the
+  /// target is Offset + Direct p (Direct_i = Gain_i + (I - sum_k Gain_k) / np).
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Direct;
   /// The number of frames it was trained on.
   std::size_t TrainingFrames = 0;
 };
@@ -174,8 +177,6 @@ private:
   bool PcaTrain(int j, long long s, long long e, const Hidden& h,
                 const std::vector<Hidden>& exclude, PcaModel& model, std::string& note,
                 std::size_t minFrames = 0) const;
-  Eigen::RowVectorXd PcaRow(const PcaModel& model, int j, long long f, bool withTarget,
-                            Vec3& centroid) const;
   Vec3 PcaReconstruct(const PcaModel& model, int j, long long f) const;
   /// The reconstruction through the gap with its residuals at the ends blended out linearly,
   /// or (residualSpline) the residuals around the gap interpolated by the spline.
@@ -383,21 +384,28 @@ bool Filler::RigidNeighbours(int j, long long s, long long e, const Hidden& h, R
   };
   std::vector<Score> scores;
   const long long window = std::max<long long>(120, 4 * (e - s));
+  // Up to 120 frames near the gap where j is measured (one list for all candidates), each
+  // candidate's spread taken over those where it is measured too.
+  const auto frames = TrainingFrames(*this, this->T.Frames, j, {}, s, e, window, 120, h);
   for (int i : candidates)
   {
-    const auto frames = TrainingFrames(*this, this->T.Frames, j, { i }, s, e, window, 120, h);
-    if (frames.size() < 3)
+    double sum = 0.0, sum2 = 0.0;
+    int count = 0;
+    for (long long f : frames)
+    {
+      if (this->Known(f, i, h))
+      {
+        const double d = (this->P(f, i) - this->P(f, j)).norm();
+        sum += d;
+        sum2 += d * d;
+        ++count;
+      }
+    }
+    if (count < 3)
     {
       continue;
     }
-    double sum = 0.0, sum2 = 0.0;
-    for (long long f : frames)
-    {
-      const double d = (this->P(f, i) - this->P(f, j)).norm();
-      sum += d;
-      sum2 += d * d;
-    }
-    const double n = static_cast<double>(frames.size());
+    const double n = static_cast<double>(count);
     const double mean = sum / n;
     const double var = std::max(0.0, sum2 / n - mean * mean);
     scores.push_back({ i, std::sqrt(var) + 1e-6 * mean });
@@ -574,6 +582,39 @@ Vec3 Filler::ParentOffset(long long f, int j, int p) const
   return q.conjugate() * (this->P(f, j) - this->P(f, p));
 }
 
+// Rigid: joint j carried through first..last by the rigid motion of `neighbours` (measured
+// from s = first - 1 to e = last + 1). The marker at e is carried into frame s's placement of
+// the neighbours: then one transform per gap frame (s -> k) carries both ends (for a rigid body
+// exactly as e -> k would).
+template <class Cloud>
+void RigidCarry(const Filler& filler, const std::vector<int>& neighbours, int j, long long first,
+                long long last, Eigen::Matrix3Xd& out)
+{
+  const long long s = first - 1, e = last + 1;
+  const auto n = static_cast<Eigen::Index>(neighbours.size());
+  auto cloud = [&](long long f)
+  {
+    Cloud m(3, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      m.col(i) = filler.P(f, neighbours[static_cast<std::size_t>(i)]);
+    }
+    return m;
+  };
+  const Cloud atS = cloud(s), atE = cloud(e);
+  const Eigen::Matrix4d eToS = Eigen::umeyama(atE, atS, false);
+  const Vec3 xs = filler.P(s, j);
+  const Vec3 xe = eToS.topLeftCorner<3, 3>() * filler.P(e, j) + eToS.topRightCorner<3, 1>();
+  out.resize(3, last - first + 1);
+  for (long long k = first; k <= last; ++k)
+  {
+    const Eigen::Matrix4d fromS = Eigen::umeyama(atS, cloud(k), false);
+    const double t = T01(k, s, e);
+    const Vec3 x = (1.0 - t) * xs + t * xe;
+    out.col(k - first) = fromS.topLeftCorner<3, 3>() * x + fromS.topRightCorner<3, 1>();
+  }
+}
+
 void Filler::RigidApply(const RigidModel& model, int j, long long first, long long last,
                         Eigen::Matrix3Xd& out) const
 {
@@ -594,29 +635,16 @@ void Filler::RigidApply(const RigidModel& model, int j, long long first, long lo
     }
     return;
   }
-  const auto n = static_cast<Eigen::Index>(model.Neighbours.size());
-  auto cloud = [&](long long f)
+  if (model.Neighbours.size() <= 4)
   {
-    Eigen::Matrix3Xd m(3, n);
-    for (Eigen::Index i = 0; i < n; ++i)
-    {
-      m.col(i) = this->P(f, model.Neighbours[static_cast<std::size_t>(i)]);
-    }
-    return m;
-  };
-  const Eigen::Matrix3Xd atS = cloud(s), atE = cloud(e);
-  // The marker at e carried into frame s's placement of the neighbours: then one transform
-  // per gap frame (s -> k) carries both ends (for a rigid body exactly as e -> k would).
-  const Eigen::Matrix4d eToS = Eigen::umeyama(atE, atS, false);
-  const Vec3 xs = this->P(s, j);
-  const Vec3 xe = eToS.topLeftCorner<3, 3>() * this->P(e, j) + eToS.topRightCorner<3, 1>();
-  out.resize(3, last - first + 1);
-  for (long long k = first; k <= last; ++k)
+    // Markers' neighbours (at most four, RigidNeighbours): fixed-capacity clouds, no heap
+    // allocation per frame.
+    RigidCarry<Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 4>>(*this, model.Neighbours, j,
+                                                                   first, last, out);
+  }
+  else
   {
-    const Eigen::Matrix4d fromS = Eigen::umeyama(atS, cloud(k), false);
-    const double t = T01(k, s, e);
-    const Vec3 x = (1.0 - t) * xs + t * xe;
-    out.col(k - first) = fromS.topLeftCorner<3, 3>() * x + fromS.topRightCorner<3, 1>();
+    RigidCarry<Eigen::Matrix3Xd>(*this, model.Neighbours, j, first, last, out);
   }
 }
 
@@ -643,21 +671,27 @@ bool Filler::PcaPredictors(int j, long long s, long long e, const Hidden& h, Pca
     return false;
   }
   const long long window = PcaWindow(s, e);
-  // The nearest neighbours (mean distance over frames near the gap) predict the target.
+  // The nearest neighbours (mean distance over frames near the gap) predict the target. The
+  // frames: up to 60 near the gap where the target is measured (one list for all candidates),
+  // each candidate's mean taken over those where it is measured too.
+  const auto frames = TrainingFrames(*this, this->T.Frames, j, {}, s, e, window, 60, h);
   std::vector<std::pair<double, int>> near;
   for (int i : candidates)
   {
-    const auto frames = TrainingFrames(*this, this->T.Frames, j, { i }, s, e, window, 60, h);
-    if (frames.size() < 3)
-    {
-      continue;
-    }
     double d = 0.0;
+    int n = 0;
     for (long long f : frames)
     {
-      d += (this->P(f, i) - this->P(f, j)).norm();
+      if (this->Known(f, i, h))
+      {
+        d += (this->P(f, i) - this->P(f, j)).norm();
+        ++n;
+      }
     }
-    near.emplace_back(d / static_cast<double>(frames.size()), i);
+    if (n >= 3)
+    {
+      near.emplace_back(d / n, i);
+    }
   }
   std::sort(near.begin(), near.end());
   for (std::size_t i = 0; i < near.size() &&
@@ -672,33 +706,6 @@ bool Filler::PcaPredictors(int j, long long s, long long e, const Hidden& h, Pca
     return false;
   }
   return true;
-}
-
-Eigen::RowVectorXd Filler::PcaRow(const PcaModel& m, int j, long long f, bool withTarget,
-                                  Vec3& centroid) const
-{
-  const auto np = static_cast<Eigen::Index>(m.Predictors.size());
-  Eigen::RowVectorXd r(3 * (np + 1));
-  centroid.setZero();
-  for (Eigen::Index i = 0; i < np; ++i)
-  {
-    centroid += this->P(f, m.Predictors[static_cast<std::size_t>(i)]);
-  }
-  centroid /= static_cast<double>(np);
-  for (Eigen::Index i = 0; i < np; ++i)
-  {
-    r.segment<3>(3 * i) =
-      (this->P(f, m.Predictors[static_cast<std::size_t>(i)]) - centroid).transpose();
-  }
-  if (withTarget)
-  {
-    r.tail<3>() = (this->P(f, j) - centroid).transpose();
-  }
-  else
-  {
-    r.tail<3>().setZero();
-  }
-  return r;
 }
 
 bool Filler::PcaTrain(int j, long long s, long long e, const Hidden& h,
@@ -761,11 +768,24 @@ bool Filler::PcaTrain(int j, long long s, long long e, const Hidden& h,
   const auto np = static_cast<Eigen::Index>(m.Predictors.size());
   const Eigen::Index dims = 3 * (np + 1);
   const auto n = static_cast<Eigen::Index>(train.size());
+  // The rows, written in place: the predictors and the target relative to the predictors'
+  // centroid.
   Eigen::MatrixXd X(n, dims);
-  Vec3 c;
   for (Eigen::Index r = 0; r < n; ++r)
   {
-    X.row(r) = this->PcaRow(m, j, train[static_cast<std::size_t>(r)], true, c);
+    const long long f = train[static_cast<std::size_t>(r)];
+    Vec3 c = Vec3::Zero();
+    for (int i : m.Predictors)
+    {
+      c += this->P(f, i);
+    }
+    c /= static_cast<double>(np);
+    for (Eigen::Index i = 0; i < np; ++i)
+    {
+      X.block<1, 3>(r, 3 * i) =
+        (this->P(f, m.Predictors[static_cast<std::size_t>(i)]) - c).transpose();
+    }
+    X.block<1, 3>(r, 3 * np) = (this->P(f, j) - c).transpose();
   }
   const Eigen::RowVectorXd mean = X.colwise().mean();
   X.rowwise() -= mean;
@@ -815,22 +835,27 @@ bool Filler::PcaTrain(int j, long long s, long long e, const Hidden& h,
     }
   }
   m.Offset = mean.tail<3>().transpose() - m.Gain * mean.head(3 * np).transpose();
+  Eigen::Matrix3d rest = Eigen::Matrix3d::Identity();
+  for (Eigen::Index i = 0; i < np; ++i)
+  {
+    rest -= m.Gain.middleCols<3>(3 * i);
+  }
+  rest /= static_cast<double>(np);
+  m.Direct.resize(3, 3 * np);
+  for (Eigen::Index i = 0; i < np; ++i)
+  {
+    m.Direct.middleCols<3>(3 * i) = m.Gain.middleCols<3>(3 * i) + rest;
+  }
   return true;
 }
 
 Vec3 Filler::PcaReconstruct(const PcaModel& m, int, long long f) const
 {
-  Vec3 centroid = Vec3::Zero();
-  for (int i : m.Predictors)
-  {
-    centroid += this->P(f, i);
-  }
-  centroid /= static_cast<double>(m.Predictors.size());
-  Vec3 p = centroid + m.Offset;
+  // Offset + Gain (p - centroid) + centroid, with the centroid folded into Direct.
+  Vec3 p = m.Offset;
   for (std::size_t i = 0; i < m.Predictors.size(); ++i)
   {
-    p += m.Gain.middleCols<3>(3 * static_cast<Eigen::Index>(i)) *
-      (this->P(f, m.Predictors[i]) - centroid);
+    p += m.Direct.middleCols<3>(3 * static_cast<Eigen::Index>(i)) * this->P(f, m.Predictors[i]);
   }
   return p;
 }
@@ -1118,7 +1143,10 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   if (usable[1])
   {
     this->PcaApply(pca, j, first, last, none, false, real[1]);
-    this->PcaApply(pca, j, first, last, none, true, real[3]);
+    if (usable[3])
+    {
+      this->PcaApply(pca, j, first, last, none, true, real[3]);
+    }
   }
   if (usable[2])
   {
@@ -1162,7 +1190,10 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
       if (sharedOk || this->PcaTrain(j, s, e, none, { t }, own, ignored))
       {
         this->PcaApply(*model, j, t.First, t.Last, t, false, est[1]);
-        this->PcaApply(*model, j, t.First, t.Last, t, true, est[3]);
+        if (usable[3])
+        {
+          this->PcaApply(*model, j, t.First, t.Last, t, true, est[3]);
+        }
       }
       else
       {
