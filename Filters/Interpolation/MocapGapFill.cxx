@@ -31,11 +31,16 @@ constexpr int SplineKnotsPerSide = 40;
 // Hidden-stretch trials per gap for Method::Auto.
 constexpr int AutoTrials = 12;
 // Auto's candidates, blended with weights fitted on the trials.
-constexpr int AutoCandidates = 4;
-// The fourth: PCA with its residuals interpolated by the spline (PcaApply).
+constexpr int AutoCandidates = 5;
+// The fourth: PCA with its residuals interpolated by the spline (PcaApply); the fifth: PCA on
+// the nearer half of the predictors (more training frames where markers come and go, and
+// less to fit).
 const Method AutoMethods[AutoCandidates] = { Method::CubicSpline, Method::Pca, Method::Rigid,
-                                             Method::Pca };
-const char* const AutoNames[AutoCandidates] = { "spline", "pca", "rigid", "pca+spline" };
+                                             Method::Pca, Method::Pca };
+const char* const AutoNames[AutoCandidates] = { "spline", "pca", "rigid", "pca+spline",
+                                                "pca-near" };
+// The fifth candidate needs at least this many predictors in the full model.
+constexpr std::size_t PcaNearMinimum = 6;
 // PCA with a residual spline: measured frames each side through which the residuals go.
 constexpr int PcaResidualKnots = 20;
 // ... tried by Auto on gaps of up to this many frames only: across longer gaps the spline of
@@ -1035,7 +1040,7 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   PcaModel pca;
   std::string why;
   bool usable[AutoCandidates] = { true, false, this->RigidNeighbours(j, s, e, none, rigid, why),
-                                  false };
+                                  false, false };
   usable[1] = this->PcaPredictors(j, s, e, none, pca, why);
   auto knownOver = [&](const std::vector<int>& joints, long long a, long long b)
   {
@@ -1111,7 +1116,7 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
     usable[0] = false;
   }
   const std::vector<int> pcaPredictors = pca.Predictors;
-  PcaModel sharedTrial;
+  PcaModel sharedTrial, nearPca;
   bool sharedOk = false;
   // The trials must judge a PCA as good as the one that fills the gap. One model, trained on
   // frames outside all the trials with its window widened until it has at least 90 % of the
@@ -1138,6 +1143,15 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
       usable[1] = this->PcaTrain(j, s, e, none, {}, pca, why);
     }
     usable[3] = usable[1] && length <= PcaResidualSplineGap;
+    // The nearer half of the predictors, trained as the full model is (shared or per trial).
+    if (usable[1] && pcaPredictors.size() >= PcaNearMinimum)
+    {
+      nearPca.Predictors.assign(pcaPredictors.begin(),
+                                pcaPredictors.begin() + pcaPredictors.size() / 2);
+      usable[4] = sharedOk
+        ? this->PcaTrain(j, s, e, none, trials, nearPca, ignored, full * 9 / 10)
+        : this->PcaTrain(j, s, e, none, {}, nearPca, ignored);
+    }
   }
   Eigen::Matrix3Xd real[AutoCandidates];
   if (usable[1])
@@ -1151,6 +1165,10 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   if (usable[2])
   {
     this->RigidApply(rigid, j, first, last, real[2]);
+  }
+  if (usable[4])
+  {
+    this->PcaApply(nearPca, j, first, last, none, false, real[4]);
   }
   if (trials.empty())
   {
@@ -1171,7 +1189,9 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   }
   // G(c, d): the sum over the trials of the products of candidate c's and d's errors. A blend
   // with weights w (summing to 1) has the squared error w' G w on the trials.
-  Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
+  using CandidateMatrix = Eigen::Matrix<double, AutoCandidates, AutoCandidates>;
+  using CandidateVector = Eigen::Matrix<double, AutoCandidates, 1>;
+  CandidateMatrix G = CandidateMatrix::Zero();
   Eigen::Matrix3Xd est[AutoCandidates];
   for (const auto& t : trials)
   {
@@ -1204,6 +1224,20 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
     {
       this->RigidApply(rigid, j, t.First, t.Last, est[2]);
     }
+    if (usable[4])
+    {
+      PcaModel own;
+      own.Predictors = nearPca.Predictors;
+      std::string ignored;
+      if (sharedOk || this->PcaTrain(j, s, e, none, { t }, own, ignored))
+      {
+        this->PcaApply(sharedOk ? nearPca : own, j, t.First, t.Last, t, false, est[4]);
+      }
+      else
+      {
+        usable[4] = false; // no honest trial of it
+      }
+    }
     for (int c = 0; c < AutoCandidates; ++c)
     {
       if (!usable[c])
@@ -1226,9 +1260,9 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
   }
   // The best blend over every subset of the usable candidates (weights >= 0, summing to 1),
   // the diagonal inflated a little so that a handful of trials does not over-fit the weights.
-  Eigen::Matrix4d Gr = G;
+  CandidateMatrix Gr = G;
   Gr.diagonal() *= 1.0 + AutoBlendRidge;
-  Eigen::Vector4d best = Eigen::Vector4d::Zero();
+  CandidateVector best = CandidateVector::Zero();
   double bestError = std::numeric_limits<double>::infinity();
   for (int subset = 1; subset < (1 << AutoCandidates); ++subset)
   {
@@ -1269,7 +1303,7 @@ Method Filler::ChooseAuto(int j, long long first, long long last, std::string& n
     {
       continue;
     }
-    Eigen::Vector4d full = Eigen::Vector4d::Zero();
+    CandidateVector full = CandidateVector::Zero();
     for (Eigen::Index a = 0; a < m; ++a)
     {
       full(members[a]) = w(a);
