@@ -5,6 +5,8 @@
 # (Testing/Support). The corpus, source and scratch folders are compiled into the test support
 # library (an environment variable of the same name overrides each): gtest_discover_tests
 # cannot pass a list of several ENVIRONMENT entries through to the tests it discovers.
+set(MOCAP_TEST_TIMEOUT_SCALE 1 CACHE STRING
+  "Factor applied to the TIMEOUT of mocap_add_gtest tests (a whole number)")
 function (mocap_add_gtest name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "TIMEOUT" "SOURCES;LINK;LABELS")
   add_executable(${name} ${arg_SOURCES})
@@ -16,10 +18,12 @@ function (mocap_add_gtest name)
     message(FATAL_ERROR "mocap_add_gtest(${name}): give exactly one label (unit, data, ...)")
   endif ()
   # TIMEOUT bounds each test of the program: for tests of bounded work on hostile input, where
-  # the old cost was minutes.
+  # the old cost was minutes. Scaled by MOCAP_TEST_TIMEOUT_SCALE (the debug preset's sanitized
+  # -O0 build runs these tests several times slower).
   set(timeout_property)
   if (arg_TIMEOUT)
-    set(timeout_property TIMEOUT ${arg_TIMEOUT})
+    math(EXPR timeout "${arg_TIMEOUT} * ${MOCAP_TEST_TIMEOUT_SCALE}")
+    set(timeout_property TIMEOUT ${timeout})
   endif ()
   gtest_discover_tests(${name}
     TEST_PREFIX "${name}."

@@ -6,6 +6,7 @@
 #include "MocapTextLines.h"
 #include "vtkMocapTake.h"
 
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
@@ -345,6 +346,10 @@ bool vtkMocapC3DReader::ReadData(
     {
       time->SetValue(i, start + static_cast<double>(i) / rate);
     }
+    // Room for every column at once: vtkFieldData grows its list by one array per AddArray
+    // otherwise, a copy of the whole list each time: quadratic in the channels (65535, a
+    // hostile ANALOG:USED, took 96 s of CPU in the AddressSanitizer build; 1 s with this).
+    table->GetRowData()->AllocateArrays(static_cast<int>(C + 1));
     table->AddColumn(time);
     // Added without a name, then named: vtkFieldData::AddArray looks for an array of the same
     // name first, which made 65535 channels (a hostile ANALOG:USED) quadratic. The labels are

@@ -149,10 +149,42 @@ TEST(MocapHDF5Reader, VariableLengthStringsAreRefused)
   Contains(ReadFails(path), "variable-length strings");
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer's suppression of HDF5's own leak on damaged files (Testing/Sanitizers/lsan.supp)
+// names a function of libhdf5, which is built without frame pointers: only a full unwind of
+// each allocation finds that frame (the fast unwinder stops at HDF5's first frame). This
+// program only; ASAN_OPTIONS given by the caller still override it.
+extern "C" const char* __asan_default_options()
+{
+  return "fast_unwind_on_malloc=0";
+}
+#endif
+
+namespace
+{
+// For the damaged-file tests below. HDF5 1.10.8 leaks a few metadata-cache blocks by itself
+// when it opens some damaged files (Testing/Sanitizers/hdf5-damaged-open-leak.c shows it with
+// HDF5's C API alone); LeakSanitizer's suppression for that (Testing/Sanitizers/lsan.supp) can
+// only match true allocation stacks, and HDF5's free lists hand out recycled blocks that carry
+// the stack of their first use. With every limit 0 a freed block goes back to malloc at once.
+void ReleaseHDF5BlocksAtOnce()
+{
+  ASSERT_GE(H5set_free_list_limits(0, 0, 0, 0, 0, 0), 0);
+}
+
+// After each read, nothing of the file is left open: what LeakSanitizer cannot see (an open
+// identifier stays reachable through HDF5's tables) is checked here.
+void ExpectNoHDF5ObjectOpen(const std::string& path)
+{
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0) << path;
+}
+} // namespace
+
 TEST(MocapHDF5Reader, DamagedFilesGiveErrorsNotCrashes)
 {
   // 200 copies of a good file, each with 1 to 16 random bytes overwritten (a fixed seed): every
   // read either succeeds or fails with a message naming the file; none crashes or hangs.
+  ReleaseHDF5BlocksAtOnce();
   const std::string good = FileBytes(WriteGoodFile("damage_source.h5", 20, 3));
   ASSERT_FALSE(good.empty());
   std::mt19937 random(2024);
@@ -180,6 +212,7 @@ TEST(MocapHDF5Reader, DamagedFilesGiveErrorsNotCrashes)
     {
       EXPECT_EQ(vtkMocapTake::Validate(reader->GetOutput()), "");
     }
+    ExpectNoHDF5ObjectOpen(path);
   }
   EXPECT_GT(failures, 0);
 }
@@ -343,6 +376,7 @@ TEST(MocapHDF5Reader, AFormat10FileIsRead)
 // clear error or the take, never a crash, a hang or a take that fails validation.
 TEST(MocapHDF5Reader, DamagedCompactBVHFilesGiveErrorsNotCrashes)
 {
+  ReleaseHDF5BlocksAtOnce();
   vtkNew<vtkMocapBVHReader> bvh;
   bvh->SetFileName((std::string(MOCAP_HDF5_TEST_DATA) + "/cmu-01_01-30.bvh").c_str());
   bvh->Update();
@@ -379,6 +413,7 @@ TEST(MocapHDF5Reader, DamagedCompactBVHFilesGiveErrorsNotCrashes)
     {
       EXPECT_EQ(vtkMocapTake::Validate(reader->GetOutput()), "");
     }
+    ExpectNoHDF5ObjectOpen(path);
   }
   EXPECT_GT(failures, 0);
 }
