@@ -623,8 +623,10 @@ std::uint64_t TrialField(const File& file, const char* name, bool& present)
     return 0;
   }
   present = true;
-  const std::uint64_t low = static_cast<std::uint16_t>(r->Number(0));
-  const std::uint64_t high = static_cast<std::uint16_t>(r->Number(1));
+  // Two unsigned 16-bit words in an INT16 record: a word of 32768 or more reads as a negative
+  // number, whose conversion to an unsigned type would be undefined (found by fuzzing).
+  const std::uint64_t low = static_cast<std::uint16_t>(static_cast<std::int16_t>(r->Number(0)));
+  const std::uint64_t high = static_cast<std::uint16_t>(static_cast<std::int16_t>(r->Number(1)));
   return low + 65536 * high;
 }
 

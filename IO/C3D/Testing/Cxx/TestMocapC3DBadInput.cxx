@@ -372,6 +372,25 @@ TEST(TestMocapC3DBadInput, ManyAnalogChannelsInATinyFile)
   EXPECT_EQ(labels[65534], "CH_65535");
 }
 
+TEST(TestMocapC3DBadInput, TrialFieldWordsAreUnsigned)
+{
+  // TRIAL:ACTUAL_START_FIELD / END_FIELD hold two unsigned 16-bit words each in INT16 records:
+  // a first frame of 40000 has a low word that reads as -25536 (found by fuzzing: converting
+  // that negative number to an unsigned type was undefined behaviour).
+  const std::string path = Save("trial-unsigned.c3d", MakeFile(3, 10, [](File& f) {
+    f.Ensure("TRIAL", "ACTUAL_START_FIELD").SetInt16({ 40000 - 65536, 0 });
+    f.Ensure("TRIAL", "ACTUAL_END_FIELD").SetInt16({ 40009 - 65536, 0 });
+    f.Head.FirstFrame = 40000;
+    f.Head.LastFrame = 40009;
+  }));
+  vtkNew<vtkMocapC3DReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 10);
+  EXPECT_DOUBLE_EQ(vtkMocapTake::GetStartTime(reader->GetOutput()), 39999 / 100.0);
+}
+
 TEST(TestMocapC3DBadInput, NamedPipeIsRefused)
 {
   const std::string fifo = mocap::testing::TemporaryFile("pipe.c3d");
