@@ -1188,6 +1188,16 @@ std::string FormatSensorTable(const Table& t, const FormatOptions& options, std:
       return std::string();
     }
   }
+  // A reader reads at most MaxHeaderLines lines before the column row: a longer header would be
+  // written and then refused (found by fuzzing the round trip).
+  const std::size_t headerLines =
+    3 + (t.HasPosition ? 1 : 0) + (t.HasOrientation ? 1 : 0) + t.Metadata.size();
+  if (headerLines > MaxHeaderLines)
+  {
+    error = "the table would have " + std::to_string(headerLines) +
+      " header lines; a sensor table has at most " + std::to_string(MaxHeaderLines);
+    return std::string();
+  }
   std::string out = std::string("MocapSensorTable") + d + "1\n";
   out += std::string("FrameRate") + d + Number(t.FrameRate, -1) + "\n";
   if (t.HasPosition)

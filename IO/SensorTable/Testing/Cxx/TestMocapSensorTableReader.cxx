@@ -216,6 +216,35 @@ TEST(SensorTableFormat, FormatReadsBackExactly)
   }
 }
 
+TEST(SensorTableFormat, NoHeaderLongerThanAReaderReads)
+{
+  // Found by fuzzing: a table parsed with 995 metadata lines was formatted with its 5 standard
+  // header lines on top, and the result was refused ("no column row ... in the first 1000
+  // header lines"). Formatting now refuses what cannot be read back; 1000 lines still work.
+  mocap::sensors::Table t;
+  t.SensorNames = { "s" };
+  t.HasOrientation = true;
+  t.FrameRate = 100.0;
+  t.Times = { 0.0 };
+  t.Orientations = { 1, 0, 0, 0 };
+  t.Valid = { 1 };
+  for (int k = 0; k < 997; ++k) // + MocapSensorTable, FrameRate, UpAxis, Orientation = 1001
+  {
+    t.Metadata.emplace_back("Key" + std::to_string(k), "v");
+  }
+  std::string error;
+  EXPECT_TRUE(mocap::sensors::FormatSensorTable(t, {}, error).empty());
+  EXPECT_EQ(error, "the table would have 1001 header lines; a sensor table has at most 1000");
+  t.Metadata.pop_back(); // 1000 header lines
+  const std::string text = mocap::sensors::FormatSensorTable(t, {}, error);
+  ASSERT_FALSE(text.empty()) << error;
+  mocap::sensors::Table back;
+  std::vector<std::string> warnings;
+  EXPECT_TRUE(mocap::sensors::ParseSensorTable(text.data(), text.size(), back, error, warnings))
+    << error;
+  EXPECT_EQ(back.Frames(), 1u);
+}
+
 // ---- bad input ----
 
 TEST(SensorTableReaderBadInput, MissingFile)
