@@ -614,6 +614,14 @@ bool Finite(double v)
   return std::isfinite(v);
 }
 
+// Value i of an INT16 record read as an unsigned 16-bit word (counts and frame numbers of 32768
+// or more are stored so): through int16_t, since converting the negative double that such a
+// word reads as straight to an unsigned type is undefined (found by fuzzing).
+std::uint16_t UnsignedWord(const Record& r, std::size_t i)
+{
+  return static_cast<std::uint16_t>(static_cast<std::int16_t>(r.Number(i)));
+}
+
 std::uint64_t TrialField(const File& file, const char* name, bool& present)
 {
   present = false;
@@ -623,11 +631,8 @@ std::uint64_t TrialField(const File& file, const char* name, bool& present)
     return 0;
   }
   present = true;
-  // Two unsigned 16-bit words in an INT16 record: a word of 32768 or more reads as a negative
-  // number, whose conversion to an unsigned type would be undefined (found by fuzzing).
-  const std::uint64_t low = static_cast<std::uint16_t>(static_cast<std::int16_t>(r->Number(0)));
-  const std::uint64_t high = static_cast<std::uint16_t>(static_cast<std::int16_t>(r->Number(1)));
-  return low + 65536 * high;
+  // Two unsigned 16-bit words, low first.
+  return UnsignedWord(*r, 0) + 65536 * std::uint64_t(UnsignedWord(*r, 1));
 }
 
 std::uint64_t UnsignedCount(const Record* r)
@@ -638,7 +643,7 @@ std::uint64_t UnsignedCount(const Record* r)
   }
   if (r->Type == Int16)
   {
-    return static_cast<std::uint16_t>(static_cast<std::int16_t>(r->Number(0)));
+    return UnsignedWord(*r, 0);
   }
   const double v = r->Number(0);
   return v > 0 && v < 4.0e18 ? static_cast<std::uint64_t>(v) : 0;
