@@ -1,5 +1,7 @@
 #include "vtkMocapKeyPoseView.h"
 
+#include "MocapTakeArrays.h"
+#include "MocapTakeView.h"
 #include "vtkMocapSkeleton.h"
 #include "vtkMocapSkeletonView.h"
 #include "vtkMocapTake.h"
@@ -8,6 +10,7 @@
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -17,10 +20,69 @@
 #include "vtkTextProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkMocapKeyPoseView);
+
+namespace
+{
+// The first and last frames of `take` in which the body is seen: at least half as many
+// present (Valid != 0, finite) joints as in the frame that has the most. False when no frame
+// has any.
+bool PresentFrames(vtkPolyData* take, vtkIdType& first, vtkIdType& last)
+{
+  mocap::TakeView view;
+  std::string error;
+  if (!take || !view.Bind(take, error) || view.Frames() == 0)
+  {
+    return false;
+  }
+  std::vector<int> count(view.Frames(), 0);
+  for (vtkIdType f = 0; f < view.Frames(); ++f)
+  {
+    for (int j = 0; j < view.Joints(); ++j)
+    {
+      count[f] += view.Valid(f, j) != mocap::Missing && view.Position(f, j).allFinite();
+    }
+  }
+  const int most = *std::max_element(count.begin(), count.end());
+  if (most == 0)
+  {
+    return false;
+  }
+  const int enough = (most + 1) / 2;
+  first = 0;
+  while (count[first] < enough)
+  {
+    ++first;
+  }
+  last = view.Frames() - 1;
+  while (count[last] < enough)
+  {
+    --last;
+  }
+  return true;
+}
+
+// True when `skeleton` (one time of a take) has a joint to draw.
+bool HasPresentJoint(vtkPolyData* skeleton)
+{
+  vtkDataArray* valid = skeleton->GetPointData()->GetArray(mocap::arrays::Valid);
+  for (vtkIdType j = 0; j < skeleton->GetNumberOfPoints(); ++j)
+  {
+    double p[3];
+    skeleton->GetPoint(j, p);
+    if ((!valid || valid->GetTuple1(j) != 0) && std::isfinite(p[0] + p[1] + p[2]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
 
 struct vtkMocapKeyPoseView::Internals
 {
@@ -92,13 +154,26 @@ void vtkMocapKeyPoseView::SetTimesFromKeyFrames(vtkTable* keyFrames, int count, 
   vtkPolyData* take = this->Impl->Take;
   const vtkIdType frames = take ? vtkMocapTake::GetNumberOfFrames(take) : 0;
   const double rate = take ? vtkMocapTake::GetFrameRate(take) : 0.0;
-  const double start = take ? vtkMocapTake::GetStartTime(take) : 0.0;
-  const double end = frames > 0 && rate > 0 ? start + (frames - 1) / rate : start;
+  double start = take ? vtkMocapTake::GetStartTime(take) : 0.0;
+  double end = frames > 0 && rate > 0 ? start + (frames - 1) / rate : start;
+  // The ends are the first and last frames the body is seen in (a take whose markers appear
+  // late would otherwise start the strip with an empty pose).
+  vtkIdType first = 0, last = 0;
+  if (withEnds && rate > 0 && PresentFrames(take, first, last))
+  {
+    end = start + last / rate;
+    start += first / rate;
+  }
   const int inner = std::max(0, count - (withEnds ? 2 : 0));
   if (withEnds)
   {
     times.push_back(start);
   }
+  // Key frames where the body is not seen (before the first frame or after the last) are
+  // not drawn.
+  keys.erase(std::remove_if(keys.begin(), keys.end(),
+               [&](double t) { return withEnds && (t < start || t > end); }),
+    keys.end());
   const int n = static_cast<int>(keys.size());
   for (int i = 0; i < std::min(inner, n); ++i)
   {
@@ -111,6 +186,42 @@ void vtkMocapKeyPoseView::SetTimesFromKeyFrames(vtkTable* keyFrames, int count, 
     times.push_back(end);
   }
   std::sort(times.begin(), times.end());
+  // Two poses closer than an eighth of an even spacing show the same picture twice (a key
+  // frame at an end): one is kept, and the strip is filled up again at the middles of its
+  // widest gaps.
+  const double span = times.empty() ? 0.0 : times.back() - times.front();
+  if (span > 0 && count > 1)
+  {
+    const double close = span / (count - 1) / 8.0;
+    std::vector<double> kept;
+    for (std::size_t i = 0; i < times.size(); ++i)
+    {
+      const bool lastOne = i + 1 == times.size();
+      if (!kept.empty() && times[i] - kept.back() < close)
+      {
+        if (lastOne)
+        {
+          kept.back() = times[i]; // keep the end itself
+        }
+        continue;
+      }
+      kept.push_back(times[i]);
+    }
+    while (static_cast<int>(kept.size()) < count)
+    {
+      std::size_t widest = 0;
+      for (std::size_t i = 1; i + 1 < kept.size(); ++i)
+      {
+        if (kept[i + 1] - kept[i] > kept[widest + 1] - kept[widest])
+        {
+          widest = i;
+        }
+      }
+      kept.insert(kept.begin() + static_cast<std::ptrdiff_t>(widest) + 1,
+        0.5 * (kept[widest] + kept[widest + 1]));
+    }
+    times = kept;
+  }
   this->Impl->Times = times;
   this->Modified();
 }
@@ -147,6 +258,10 @@ void vtkMocapKeyPoseView::Build(vtkRenderWindow* window, const double viewport[4
   in.Window = window;
   const int n = static_cast<int>(in.Times.size());
   const double width = (viewport[2] - viewport[0]) / n;
+  // The camera direction of the strip is the first pose's that has a joint to draw (a pose
+  // with none has no camera of its own: it gets that one, centred where the last pose was).
+  vtkCamera* reference = nullptr;
+  std::vector<vtkRenderer*> empty;
   for (int i = 0; i < n; ++i)
   {
     vtkNew<vtkRenderer> renderer;
@@ -179,25 +294,36 @@ void vtkMocapKeyPoseView::Build(vtkRenderWindow* window, const double viewport[4
       in.Keep.push_back(ghostSkeleton.Get());
       in.Keep.push_back(ghost.Get());
     }
-    view->PlaceCamera(renderer, this->CameraPreset, in.Take);
-    if (!in.Renderers.empty())
+    const bool present = HasPresentJoint(skeleton->GetOutput());
+    if (present)
     {
-      // One camera direction for the whole strip (the first pose's), each centred on its pose.
-      vtkCamera* first = in.Renderers.front()->GetActiveCamera();
-      vtkCamera* camera = renderer->GetActiveCamera();
-      double f0[3], p0[3], f[3];
-      first->GetFocalPoint(f0);
-      first->GetPosition(p0);
-      camera->GetFocalPoint(f);
-      camera->SetPosition(f[0] + p0[0] - f0[0], f[1] + p0[1] - f0[1], f[2] + p0[2] - f0[2]);
-      camera->SetViewUp(first->GetViewUp());
-      camera->SetParallelScale(first->GetParallelScale());
+      view->PlaceCamera(renderer, this->CameraPreset, in.Take);
+      if (!reference)
+      {
+        reference = renderer->GetActiveCamera();
+      }
+      else
+      {
+        // One camera direction for the whole strip, each pose centred on itself.
+        vtkCamera* camera = renderer->GetActiveCamera();
+        double f0[3], p0[3], f[3];
+        reference->GetFocalPoint(f0);
+        reference->GetPosition(p0);
+        camera->GetFocalPoint(f);
+        camera->SetPosition(f[0] + p0[0] - f0[0], f[1] + p0[1] - f0[1], f[2] + p0[2] - f0[2]);
+        camera->SetViewUp(reference->GetViewUp());
+        camera->SetParallelScale(reference->GetParallelScale());
+      }
+    }
+    else
+    {
+      empty.push_back(renderer);
     }
     // The frame actually shown, not the time asked for.
     const double shown = vtkMocapTake::GetFieldDouble(
       skeleton->GetOutput()->GetFieldData(), "Time", in.Times[i]);
-    char text[64];
-    std::snprintf(text, sizeof(text), "t = %.2f s", shown);
+    char text[96];
+    std::snprintf(text, sizeof(text), present ? "t = %.2f s" : "t = %.2f s: no joint seen", shown);
     vtkNew<vtkTextActor> label;
     label->SetInput(text);
     label->GetTextProperty()->SetFontSize(this->LabelFontSize);
@@ -209,6 +335,14 @@ void vtkMocapKeyPoseView::Build(vtkRenderWindow* window, const double viewport[4
     renderer->AddActor2D(label);
     window->AddRenderer(renderer);
     in.Renderers.push_back(renderer.Get());
+  }
+  for (vtkRenderer* renderer : empty)
+  {
+    if (reference)
+    {
+      // The floor where the strip's first drawn pose stands, seen the same way.
+      renderer->GetActiveCamera()->DeepCopy(reference);
+    }
   }
 }
 

@@ -61,7 +61,10 @@ public:
 
   /**
    * Use up to `count` of the key frames in `keyFrames` (a table with a `Time` column), spread
-   * evenly over the list, plus the take's first and last frames when `withEnds`.
+   * evenly over the list, plus the first and last frames the body is seen in when `withEnds`
+   * (the first and last frames with at least half as many present joints as the frame with
+   * the most; key frames outside them are dropped). Times closer than an eighth of an even
+   * spacing are merged, and the list is filled up to `count` at the middles of its widest gaps.
    */
   void SetTimesFromKeyFrames(vtkTable* keyFrames, int count, bool withEnds);
 

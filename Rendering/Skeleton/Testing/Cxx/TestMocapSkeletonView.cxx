@@ -8,7 +8,11 @@
 #include "vtkMocapSkeletonView.h"
 #include "vtkMocapTake.h"
 
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -21,6 +25,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -167,5 +172,80 @@ TEST(KeyPoseView, CMU0101KeyFramesAgainstTheBaseline)
   const double top = mocap::testing::CompareWithBaseline(mocap::testing::Capture(window),
     MOCAP_BASELINE_DIR "/KeyPoseView_0101_auto.png", "KeyPoseView_0101_top");
   EXPECT_GT(top, 3 * Threshold);
+}
+
+// Counts the pixels of an RGB image between columns x0 and x1 that are skeleton colours
+// (clearly orange or blue: not the white background, the grey grid or the dark labels).
+int SkeletonPixels(vtkImageData* image, int x0, int x1)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  int count = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+      const int spread = std::max({ p[0], p[1], p[2] }) - std::min({ p[0], p[1], p[2] });
+      count += spread > 80 ? 1 : 0;
+    }
+  }
+  return count;
+}
+
+// A take whose body is not seen at first (walking2.c3d: every joint missing before 1.55 s)
+// used to give an empty strip: the first pose had no camera and every pose copied it.
+TEST(KeyPoseView, FirstPoseWithNoJointSeen)
+{
+  MOCAP_DISPLAY_OR_SKIP();
+  MOCAP_CORPUS_FILE_OR_SKIP(path, "assimp-BVH/01_01.bvh");
+  vtkNew<vtkMocapBVHReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkNew<vtkPolyData> take;
+  take->DeepCopy(reader->GetOutput());
+  const int joints = vtkMocapTake::GetNumberOfJoints(take);
+  vtkDataArray* valid = take->GetPointData()->GetArray("Valid");
+  ASSERT_NE(valid, nullptr);
+  for (vtkIdType i = 0; i < 240 * joints; ++i) // frames 0-239 (2 s at 120 Hz): none seen
+  {
+    valid->SetTuple1(i, 0);
+  }
+  for (vtkIdType i = (2752 - 120) * joints; i < 2752 * joints; ++i) // the last second too
+  {
+    valid->SetTuple1(i, 0);
+  }
+  vtkNew<vtkMocapMotionIndex> index;
+  index->SetInputData(take);
+  vtkNew<vtkMocapKeyFrames> keys;
+  keys->SetInputConnection(index->GetOutputPort());
+  keys->Update();
+  vtkNew<vtkMocapKeyPoseView> poses;
+  poses->SetTake(take);
+  // The ends are the first and last frames the body is seen in.
+  poses->SetTimesFromKeyFrames(keys->GetOutput(), 4, true);
+  ASSERT_EQ(poses->GetNumberOfTimes(), 4);
+  EXPECT_NEAR(poses->GetTime(0), 240 / 120.0, 1e-9);
+  EXPECT_NEAR(poses->GetTime(3), (2752 - 121) / 120.0, 1e-9);
+  // Explicit times: the first has no joint, the second has.
+  poses->RemoveAllTimes();
+  poses->AddTime(0.5);
+  poses->AddTime(10.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(600, 300);
+  const double all[4] = { 0, 0, 1, 1 };
+  poses->Build(window, all);
+  ASSERT_NE(poses->GetRenderer(1), nullptr);
+  vtkCamera* seen = poses->GetRenderer(1)->GetActiveCamera();
+  vtkCamera* empty = poses->GetRenderer(0)->GetActiveCamera();
+  EXPECT_TRUE(seen->GetParallelProjection());
+  EXPECT_TRUE(empty->GetParallelProjection());
+  EXPECT_DOUBLE_EQ(seen->GetParallelScale(), empty->GetParallelScale());
+  auto image = mocap::testing::Capture(window);
+  mocap::testing::CompareWithBaseline(image, "", "KeyPoseView_first_pose_unseen");
+  // The pose at 10 s is drawn (hundreds of orange and blue pixels); the empty panel has none.
+  EXPECT_GT(SkeletonPixels(image, 300, 600), 300);
+  EXPECT_EQ(SkeletonPixels(image, 0, 300), 0);
 }
 #endif
