@@ -52,7 +52,7 @@ const std::vector<std::string>& PartNames()
 
 struct Figure::Internals
 {
-  vtkNew<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderWindow> Window;
   vtkNew<vtkRenderer> ChartRenderer;
   vtkNew<vtkContextActor> ChartActor;
   std::vector<vtkSmartPointer<vtkMocapIndexChart>> Strips;
@@ -63,10 +63,15 @@ struct Figure::Internals
   std::vector<std::string> Notes;
 };
 
-Figure::Figure()
+Figure::Figure(vtkRenderWindow* window)
   : Impl(new Internals)
 {
   Internals& in = *this->Impl;
+  in.Window = window;
+  if (!in.Window)
+  {
+    in.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  }
   in.Window->SetOffScreenRendering(1);
   in.Window->SetMultiSamples(0);
   in.ChartRenderer->SetBackground(1, 1, 1);
@@ -75,7 +80,15 @@ Figure::Figure()
   in.Window->AddRenderer(in.ChartRenderer);
 }
 
-Figure::~Figure() = default;
+Figure::~Figure()
+{
+  Internals& in = *this->Impl;
+  if (in.Poses)
+  {
+    in.Poses->Clear();
+  }
+  in.Window->RemoveRenderer(in.ChartRenderer);
+}
 
 vtkRenderWindow* Figure::Window()
 {

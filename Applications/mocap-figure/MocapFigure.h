@@ -54,7 +54,12 @@ vtkSmartPointer<vtkPolyData> SkeletonTake(
 class Figure
 {
 public:
-  Figure();
+  /**
+   * A figure in `window` (off-screen, reused: its OpenGL context and compiled shaders serve
+   * every figure drawn in it one after the other), or in a window of its own when null. The
+   * figure adds its renderers to the window and removes them when it is destroyed.
+   */
+  explicit Figure(vtkRenderWindow* window = nullptr);
   ~Figure();
   Figure(const Figure&) = delete;
   Figure& operator=(const Figure&) = delete;

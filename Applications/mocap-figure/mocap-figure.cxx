@@ -35,6 +35,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <glob.h>
+#include <malloc.h>
 #include <set>
 #include <sstream>
 #include <string>
@@ -158,13 +159,14 @@ mocap::app::LoadedTake Load(const std::string& input, const Job& job)
 }
 
 // One figure: PNG of everything, or SVG / PDF of the charts.
-void MakeFigure(const std::string& input, const std::string& output, const Job& job)
+void MakeFigure(
+  const std::string& input, const std::string& output, const Job& job, vtkRenderWindow* window)
 {
   const mocap::app::LoadedTake loaded = Load(input, job);
   mocap::figure::Options options = job.Figure;
   const std::string ext = mocap::app::Extension(output);
   options.ChartsOnly = ext == "svg" || ext == "pdf";
-  mocap::figure::Figure figure;
+  mocap::figure::Figure figure(window);
   const std::string problem =
     figure.Build(loaded.Take, Title(input, loaded.Take, loaded.Format), options);
   if (!problem.empty())
@@ -457,11 +459,13 @@ int MakeFigures(const std::vector<std::pair<std::string, std::string>>& work, co
   int failures = 0;
   if (jobs <= 1 || work.size() <= 1)
   {
+    // One window for all the figures of this process (made here, after any fork).
+    vtkNew<vtkRenderWindow> window;
     for (std::size_t i = 0; i < work.size(); ++i)
     {
       try
       {
-        MakeFigure(work[i].first, work[i].second, job);
+        MakeFigure(work[i].first, work[i].second, job, window);
       }
       catch (const std::exception& e)
       {
@@ -489,12 +493,13 @@ int MakeFigures(const std::vector<std::pair<std::string, std::string>>& work, co
     if (pid == 0)
     {
       ::close(fds[0]);
+      vtkNew<vtkRenderWindow> window; // this worker's, reused for each of its figures
       for (std::size_t i = w; i < work.size(); i += jobs)
       {
         char status = '1';
         try
         {
-          MakeFigure(work[i].first, work[i].second, job);
+          MakeFigure(work[i].first, work[i].second, job, window);
         }
         catch (const std::exception& e)
         {
@@ -543,6 +548,11 @@ int MakeFigures(const std::vector<std::pair<std::string, std::string>>& work, co
 
 int main(int argc, char** argv)
 {
+  // Figure after figure allocates and frees the same large buffers (images, text, glyphs):
+  // kept in the heap instead of mapped and unmapped each time, they do not fault their pages
+  // in again for every figure (about a sixth of the CPU time of a run of 20 figures).
+  ::mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  ::mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   CLI::App cli("Make a complete figure of a take: the motion index strip, its velocity and "
                "acceleration strips, key poses and the feature-angle plot, as PNG (or the "
                "plots as SVG or PDF); optionally a video of the skeleton. Needs no display: "

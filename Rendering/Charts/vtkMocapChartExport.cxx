@@ -67,13 +67,18 @@ std::string vtkMocapChartExport::Write(vtkRenderWindow* window, const std::strin
     [&](const std::string& temporary, std::string& why) {
       if (ext == "png")
       {
+        // The window was just rendered: read its back buffer as it is (no second render).
         vtkNew<vtkWindowToImageFilter> grab;
         grab->SetInput(window);
         grab->SetInputBufferTypeToRGB();
         grab->ReadFrontBufferOff();
+        grab->ShouldRerenderOff();
         grab->Update();
         vtkNew<vtkPNGWriter> writer;
         writer->SetInputConnection(grab->GetOutputPort());
+        // zlib's fastest level: still lossless, a few times faster than the default (5) for
+        // files about 1.3 times as large.
+        writer->SetCompressionLevel(1);
         writer->SetFileName(temporary.c_str());
         writer->Write();
         if (writer->GetErrorCode() != 0)
