@@ -1,5 +1,5 @@
 # mocap-db-full: the whole program (every command).
-add_executable(mocap-db-full mocap-db.cxx)
+add_executable(mocap-db-full mocap-db.cxx MocapAddTakes.cxx)
 target_link_libraries(mocap-db-full PRIVATE MocapApplicationSupport MocapVTK::IODatabase
   MocapVTK::ParallelBatch MocapVTK::IOHDF5 MocapVTK::FiltersMotionIndex
   MocapVTK::FiltersInterpolation VTK::IOImage

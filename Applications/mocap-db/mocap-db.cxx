@@ -1,6 +1,7 @@
 // mocap-db: the take database (Documentation/Database.md). create, add, list, query, extract,
 // remove, tag, check, similar, batch. The same `batch` command runs serially, on threads, and
 // under mpirun across machines.
+#include "MocapAddTakes.h"
 #include "MocapApplication.h"
 #include "MocapBatchPlan.h"
 #include "MocapDatabase.h"
@@ -34,6 +35,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -281,7 +283,7 @@ int main(int argc, char** argv)
   std::vector<std::string> files, names, tags;
   bool json = false, deep = false, removeTags = false, bruteForce = false, stats = false;
   bool noResume = false;
-  int results = 10, threads = 1;
+  int results = 10, threads = 1, jobs = 0;
   double band = 0.1;
   mocap::app::ReadOptions readOptions;
 
@@ -294,6 +296,9 @@ int main(int argc, char** argv)
   add->add_option("--tag", tags, "tag every added take");
   add->add_option("--file-units", readOptions.FileUnits, "the length unit of BVH files");
   add->add_flag("--stats", stats, "print where the time went (reading sources, database)");
+  add->add_option("-j,--jobs", jobs,
+       "processes preparing takes (default 0: one per core; 1 under mpirun)")
+    ->check(CLI::Range(0, 1024));
 
   auto* list = cli.add_subcommand("list", "list the takes");
   list->add_option("DB", dbPath, "the database folder")->required();
@@ -384,6 +389,7 @@ int main(int argc, char** argv)
       auto since = [](Clock::time_point t) {
         return std::chrono::duration<double>(Clock::now() - t).count();
       };
+      std::vector<mocap::dbapp::AddUnit> units;
       for (const std::string& argument : files)
       {
         std::error_code ec;
@@ -395,51 +401,54 @@ int main(int argc, char** argv)
         }
         for (const std::string& path : TakeFiles(argument))
         {
-          std::string sha;
-          auto t0 = Clock::now();
-          const bool hashed = mocap::db::FileSHA256(path, sha, error);
-          databaseSeconds += since(t0);
-          if (!hashed)
-          {
-            std::cerr << "mocap-db: " << error << " (skipped)\n";
-            ++failed;
-            continue;
-          }
           for (const std::string& takeName : TakesInFile(path))
           {
-            mocap::app::ReadOptions options = readOptions;
-            options.TakeName = takeName;
-            mocap::app::LoadedTake loaded;
-            mocap::app::ClearVTKError();
-            t0 = Clock::now();
-            const bool read = mocap::app::ReadTake(path, options, loaded, error);
-            readSeconds += since(t0);
-            if (!read)
-            {
-              std::cerr << "mocap-db: " << error << " (skipped)\n";
-              ++failed;
-              continue;
-            }
-            const std::string requested =
-              takeName.empty() ? "" : fs::path(path).stem().string() + "-" + takeName;
-            std::string addedName, existing;
-            t0 = Clock::now();
-            const bool stored = db.Add(loaded.Take, loaded.Analog, path, loaded.Format,
-              requested, sha, addedName, existing, error);
+            units.push_back({ path, takeName,
+              takeName.empty() ? "" : fs::path(path).stem().string() + "-" + takeName });
+          }
+        }
+      }
+      // Forking under MPI is unsafe: there the ranks are the parallelism (batch).
+      if (jobs == 0)
+      {
+        jobs = controller->IsA("vtkMPIController")
+          ? 1
+          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      }
+      mocap::dbapp::PrepareTakes(db, units, readOptions, jobs,
+        [&](std::size_t i, mocap::dbapp::AddResult& r) {
+          readSeconds += r.ReadSeconds;
+          databaseSeconds += r.DatabaseSeconds;
+          const std::string& path = units[i].Path;
+          std::string addedName, existing;
+          if (r.Kind == mocap::dbapp::AddResult::Prepared)
+          {
+            const auto t0 = Clock::now();
+            const bool stored = db.Register(r.Take, units[i].Requested, addedName, existing, error);
             databaseSeconds += since(t0);
             if (!stored)
             {
-              std::cerr << "mocap-db: " << path << ": " << error << " (skipped)\n";
-              ++failed;
-              continue;
+              r.Kind = mocap::dbapp::AddResult::Failed;
+              r.Message = path + ": " + error;
             }
-            if (!existing.empty())
-            {
-              std::cout << "skipped " << path << ": already in the database as " << existing
-                        << "\n";
-              ++skipped;
-              continue;
-            }
+          }
+          else if (r.Kind == mocap::dbapp::AddResult::Existing)
+          {
+            existing = r.Message;
+          }
+          if (r.Kind == mocap::dbapp::AddResult::Failed)
+          {
+            std::cerr << "mocap-db: " << r.Message << " (skipped)\n";
+            ++failed;
+          }
+          else if (!existing.empty())
+          {
+            std::cout << "skipped " << path << ": already in the database as " << existing
+                      << "\n";
+            ++skipped;
+          }
+          else
+          {
             if (!tags.empty() && !db.Tag(addedName, tags, false, error))
             {
               throw InputError(error);
@@ -447,8 +456,7 @@ int main(int argc, char** argv)
             ++added;
             std::cout << "added " << addedName << " from " << path << "\n";
           }
-        }
-      }
+        });
       auto t0 = Clock::now();
       if (!db.Commit(error))
       {

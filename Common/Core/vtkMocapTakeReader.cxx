@@ -14,6 +14,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <new>
 
@@ -96,6 +97,14 @@ bool vtkMocapTakeReader::ReadPrefix(
   {
     return this->Fail(vtkErrorCode::CannotOpenFileError,
       std::string("cannot be opened: ") + std::strerror(errno));
+  }
+  // No more than the file holds (and one byte to see that it ended): a small file's read
+  // does not zero-fill the whole `maxBytes` first.
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(fileName, ec);
+  if (!ec && size < maxBytes)
+  {
+    maxBytes = static_cast<std::size_t>(size) + 1;
   }
   bytes.resize(maxBytes);
   in.read(&bytes[0], static_cast<std::streamsize>(maxBytes));

@@ -9,6 +9,9 @@
 #include "vtkMocapTake.h"
 
 #include <algorithm>
+#include <array>
+#include <deque>
+#include <mutex>
 #include <sstream>
 #include <tuple>
 
@@ -183,7 +186,9 @@ bool MakeBuiltinMap(const std::string& name, const std::vector<std::string>& joi
   return true;
 }
 
-bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrientation,
+namespace
+{
+bool ChooseBuiltinMapUncached(const std::vector<std::string>& jointNames, bool hasOrientation,
   const std::vector<Role>& required, const SensorRigOffsets& rig,
   const MarkerSetSettings& markers, BodyMap& map, std::string& error)
 {
@@ -242,6 +247,81 @@ bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrient
   map = chosen;
   error.clear();
   return true;
+}
+
+// The last choices made: every take of a collection (a database's add, a batch) usually has
+// the same labels, and trying every built-in map on them was a tenth of `mocap-db add`.
+struct ChoiceCache
+{
+  struct Entry
+  {
+    std::vector<std::string> JointNames;
+    bool HasOrientation = false;
+    std::vector<Role> Required;
+    std::array<double, 18> Rig{};
+    std::array<double, 4> Markers{};
+    bool Found = false;
+    BodyMap Map;
+    std::string Error;
+  };
+  std::mutex Mutex;
+  std::deque<Entry> Entries; // most recent first
+};
+
+std::array<double, 18> RigKey(const SensorRigOffsets& rig)
+{
+  std::array<double, 18> key{};
+  const Eigen::Vector3d* parts[] = { &rig.Shoulder, &rig.Hip, &rig.Hand, &rig.Elbow, &rig.Knee,
+    &rig.Foot };
+  for (int i = 0; i < 6; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      key[static_cast<std::size_t>(3 * i + k)] = (*parts[i])(k);
+    }
+  }
+  return key;
+}
+} // namespace
+
+bool ChooseBuiltinMap(const std::vector<std::string>& jointNames, bool hasOrientation,
+  const std::vector<Role>& required, const SensorRigOffsets& rig,
+  const MarkerSetSettings& markers, BodyMap& map, std::string& error)
+{
+  static ChoiceCache cache;
+  constexpr std::size_t CacheSize = 8;
+  ChoiceCache::Entry key;
+  key.JointNames = jointNames;
+  key.HasOrientation = hasOrientation;
+  key.Required = required;
+  key.Rig = RigKey(rig);
+  key.Markers = { markers.ShoulderOffset, markers.HipRegression.x(), markers.HipRegression.y(),
+    markers.HipRegression.z() };
+  auto same = [&key](const ChoiceCache::Entry& e) {
+    return e.HasOrientation == key.HasOrientation && e.Rig == key.Rig &&
+      e.Markers == key.Markers && e.Required == key.Required && e.JointNames == key.JointNames;
+  };
+  {
+    const std::lock_guard<std::mutex> lock(cache.Mutex);
+    const auto hit = std::find_if(cache.Entries.begin(), cache.Entries.end(), same);
+    if (hit != cache.Entries.end())
+    {
+      map = hit->Map;
+      error = hit->Error;
+      return hit->Found;
+    }
+  }
+  key.Found =
+    ChooseBuiltinMapUncached(jointNames, hasOrientation, required, rig, markers, map, error);
+  key.Map = map;
+  key.Error = error;
+  const std::lock_guard<std::mutex> lock(cache.Mutex);
+  cache.Entries.push_front(std::move(key));
+  if (cache.Entries.size() > CacheSize)
+  {
+    cache.Entries.pop_back();
+  }
+  return cache.Entries.front().Found;
 }
 
 std::string ExplainBodyMap(const BodyMap& map)

@@ -32,6 +32,7 @@
 #include <openssl/evp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -188,7 +189,8 @@ json RecordToJSON(const TakeRecord& r)
   return j;
 }
 
-bool RecordFromJSON(const json& j, TakeRecord& r, std::string& error)
+// `named` false: a prepared take's record, which has no id yet.
+bool RecordFromJSON(const json& j, TakeRecord& r, std::string& error, bool named = true)
 {
   try
   {
@@ -243,7 +245,7 @@ bool RecordFromJSON(const json& j, TakeRecord& r, std::string& error)
     error = std::string("a take record is malformed (") + e.what() + ")";
     return false;
   }
-  if (r.Id.empty() || r.Id.find_first_not_of("0123456789") != std::string::npos)
+  if (named && (r.Id.empty() || r.Id.find_first_not_of("0123456789") != std::string::npos))
   {
     error = "take '" + r.Name + "' has a malformed id '" + r.Id + "'";
     return false;
@@ -915,6 +917,44 @@ std::string Database::NewId()
   return text;
 }
 
+std::string PreparedTakeToBytes(const PreparedTake& prepared)
+{
+  const json j = { { "record", RecordToJSON(prepared.Record) },
+    { "take_file", prepared.PendingTakeFile }, { "series_file", prepared.PendingSeriesFile } };
+  const std::vector<std::uint8_t> bytes = json::to_msgpack(j);
+  return std::string(bytes.begin(), bytes.end());
+}
+
+bool PreparedTakeFromBytes(const std::string& bytes, PreparedTake& prepared, std::string& error)
+{
+  try
+  {
+    const json j = json::from_msgpack(bytes);
+    prepared.PendingTakeFile = j.at("take_file").get<std::string>();
+    prepared.PendingSeriesFile = j.at("series_file").get<std::string>();
+    return RecordFromJSON(j.at("record"), prepared.Record, error, false);
+  }
+  catch (const json::exception& e)
+  {
+    error = std::string("a prepared take is malformed (") + e.what() + ")";
+    return false;
+  }
+}
+
+std::string Database::FindSource(const std::string& sourceSHA256, const std::string& name) const
+{
+  for (const TakeRecord& r : this->Records)
+  {
+    // The same bytes again (under the same requested name, for files of several takes).
+    if (r.SourceSHA256 == sourceSHA256 &&
+      (name.empty() || r.Name == name || r.Name.rfind(name + "-", 0) == 0))
+    {
+      return r.Name;
+    }
+  }
+  return std::string();
+}
+
 bool Database::Add(vtkPolyData* take, vtkTable* analog, const std::string& source,
   const std::string& format, const std::string& name, const std::string& sourceSHA256,
   std::string& addedName, std::string& skipped, std::string& error)
@@ -925,25 +965,31 @@ bool Database::Add(vtkPolyData* take, vtkTable* analog, const std::string& sourc
     error = "the database is not locked for writing";
     return false;
   }
-  TakeRecord record;
-  record.SourceSHA256 = sourceSHA256;
-  if (record.SourceSHA256.empty() && !FileSHA256(source, record.SourceSHA256, error))
+  std::string sha = sourceSHA256;
+  if (sha.empty() && !FileSHA256(source, sha, error))
   {
     return false;
   }
+  skipped = this->FindSource(sha, name);
+  if (!skipped.empty())
+  {
+    return true;
+  }
+  PreparedTake prepared;
+  return this->Prepare(take, analog, source, format, sha, prepared, error) &&
+    this->Register(prepared, name, addedName, skipped, error);
+}
+
+bool Database::Prepare(vtkPolyData* take, vtkTable* analog, const std::string& source,
+  const std::string& format, const std::string& sourceSHA256, PreparedTake& prepared,
+  std::string& error) const
+{
+  prepared = PreparedTake();
+  TakeRecord& record = prepared.Record;
+  record.SourceSHA256 = sourceSHA256;
   std::error_code ec;
   const fs::path absolute = fs::absolute(source, ec);
   record.Source = absolute.lexically_normal().string();
-  for (const TakeRecord& r : this->Records)
-  {
-    // The same bytes again (under the same requested name, for files of several takes).
-    if (r.SourceSHA256 == record.SourceSHA256 &&
-      (name.empty() || r.Name == name || r.Name.rfind(name + "-", 0) == 0))
-    {
-      skipped = r.Name;
-      return true;
-    }
-  }
   std::vector<float> series;
   std::size_t rows = 0;
   if (!ComputeFeatures(take, record.Features, series, rows, error))
@@ -951,32 +997,24 @@ bool Database::Add(vtkPolyData* take, vtkTable* analog, const std::string& sourc
     error = source + ": " + error;
     return false;
   }
-  std::string base = name.empty() ? fs::path(source).stem().string() : name;
-  if (base.empty())
-  {
-    base = "take";
-  }
-  record.Name = base;
-  for (int n = 2; this->Find(record.Name); ++n)
-  {
-    record.Name = base + "-" + std::to_string(n);
-  }
-  record.Id = this->NewId();
   record.Format = format;
   record.SourceSize = fs::file_size(source, ec);
-  record.Added = NowUTC();
   record.Metadata = Metadata(take);
   record.SeriesRows = rows;
   record.SeriesLength = rows ? series.size() / rows : 0;
 
+  // Names no catalog gives (ids are digits), unique across the processes of one `add`; Lock()
+  // removes them if this writer is killed before Register.
+  static std::atomic<unsigned long long> counter{ 0 };
+  const std::string pending = ".adding-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
+  prepared.PendingTakeFile = (fs::path(this->Folder) / "takes" / (pending + ".h5")).string();
   vtkNew<vtkMocapHDF5Writer> writer;
   writer->SetInputData(take);
   if (analog)
   {
     writer->SetAnalogData(analog);
   }
-  const std::string takeFile = this->TakeFile(record);
-  writer->SetFileName(takeFile.c_str());
+  writer->SetFileName(prepared.PendingTakeFile.c_str());
   writer->SetTakeName("take");
   {
     // Durability comes from one syncfs before the catalog names the file (Commit).
@@ -991,21 +1029,84 @@ bool Database::Add(vtkPolyData* take, vtkTable* analog, const std::string& sourc
     if (!writer->GetLastError().empty() || !quiet.First().empty())
     {
       error = writer->GetLastError().empty() ? quiet.First() : writer->GetLastError();
+      Discard(prepared);
       return false;
     }
   }
-  if (!FileSHA256(takeFile, record.TakeSHA256, error))
+  if (!FileSHA256(prepared.PendingTakeFile, record.TakeSHA256, error))
   {
+    Discard(prepared);
     return false;
   }
   if (rows > 0)
   {
-    const std::string seriesFile = this->SeriesFile(record);
-    if (!WriteSeriesFile(seriesFile, series, rows, error) ||
-      !FileSHA256(seriesFile, record.SeriesSHA256, error))
+    prepared.PendingSeriesFile = (fs::path(this->Folder) / "series" / (pending + ".f32")).string();
+    if (!WriteSeriesFile(prepared.PendingSeriesFile, series, rows, error) ||
+      !FileSHA256(prepared.PendingSeriesFile, record.SeriesSHA256, error))
     {
+      Discard(prepared);
       return false;
     }
+  }
+  return true;
+}
+
+void Database::Discard(const PreparedTake& prepared)
+{
+  std::error_code ec;
+  for (const std::string& file : { prepared.PendingTakeFile, prepared.PendingSeriesFile })
+  {
+    if (!file.empty())
+    {
+      fs::remove(file, ec);
+    }
+  }
+}
+
+bool Database::Register(PreparedTake& prepared, const std::string& name, std::string& addedName,
+  std::string& skipped, std::string& error)
+{
+  skipped.clear();
+  if (this->LockDescriptor < 0)
+  {
+    error = "the database is not locked for writing";
+    Discard(prepared);
+    return false;
+  }
+  TakeRecord record = prepared.Record;
+  // Another take of the same call may have brought the same bytes.
+  skipped = this->FindSource(record.SourceSHA256, name);
+  if (!skipped.empty())
+  {
+    Discard(prepared);
+    return true;
+  }
+  std::string base = name.empty() ? fs::path(record.Source).stem().string() : name;
+  if (base.empty())
+  {
+    base = "take";
+  }
+  record.Name = base;
+  for (int n = 2; this->Find(record.Name); ++n)
+  {
+    record.Name = base + "-" + std::to_string(n);
+  }
+  record.Id = this->NewId();
+  record.Added = NowUTC();
+  std::error_code ec;
+  fs::rename(prepared.PendingTakeFile, this->TakeFile(record), ec);
+  if (!ec && !prepared.PendingSeriesFile.empty())
+  {
+    fs::rename(prepared.PendingSeriesFile, this->SeriesFile(record), ec);
+  }
+  if (ec)
+  {
+    error = this->Folder + ": cannot move the files of '" + record.Name + "' into place (" +
+      ec.message() + ")";
+    Discard(prepared);
+    std::error_code ignored;
+    fs::remove(this->TakeFile(record), ignored);
+    return false;
   }
   addedName = record.Name;
   this->Records.push_back(std::move(record));

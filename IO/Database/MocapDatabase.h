@@ -88,6 +88,23 @@ struct SimilarMatch
   double Distance = 0;
 };
 
+/**
+ * A take made ready for a database, not yet in its catalog: its record (without name, id and
+ * time added) and its files, written under the database's folder with names that no catalog
+ * uses (Database::Prepare). Database::Register names it and moves its files into place. The
+ * two halves let `mocap-db add` prepare takes in several processes and register them in order.
+ */
+struct PreparedTake
+{
+  TakeRecord Record;
+  std::string PendingTakeFile;
+  std::string PendingSeriesFile; // "" when the take has no motion index
+};
+/// `prepared` as bytes (MessagePack, as the catalog: every double kept, NaN too) and back.
+MOCAPVTKIODATABASE_EXPORT std::string PreparedTakeToBytes(const PreparedTake& prepared);
+MOCAPVTKIODATABASE_EXPORT bool PreparedTakeFromBytes(
+  const std::string& bytes, PreparedTake& prepared, std::string& error);
+
 class MOCAPVTKIODATABASE_EXPORT Database
 {
 public:
@@ -130,6 +147,26 @@ public:
   bool Add(vtkPolyData* take, vtkTable* analog, const std::string& source,
     const std::string& format, const std::string& name, const std::string& sourceSHA256,
     std::string& addedName, std::string& skipped, std::string& error);
+  /// The name of the take whose source has checksum `sourceSHA256` (added under `name`, or
+  /// under any name when `name` is empty), or "" when there is none.
+  std::string FindSource(const std::string& sourceSHA256, const std::string& name) const;
+  /**
+   * Add's first half, which changes nothing the catalog or another writer sees: the features
+   * and the files of `take` (from `source`, checksum `sourceSHA256`, in `format`). Needs the
+   * writers' lock held by this process or the one that forked it.
+   */
+  bool Prepare(vtkPolyData* take, vtkTable* analog, const std::string& source,
+    const std::string& format, const std::string& sourceSHA256, PreparedTake& prepared,
+    std::string& error) const;
+  /**
+   * Add's second half: name `prepared` (as Add names), give it the next id, move its files into
+   * place. A source already in the database is not added again: its files are removed,
+   * `skipped` set to the existing take's name and true returned.
+   */
+  bool Register(PreparedTake& prepared, const std::string& name, std::string& addedName,
+    std::string& skipped, std::string& error);
+  /// Remove the files of a take that was prepared and will not be registered.
+  static void Discard(const PreparedTake& prepared);
   bool Remove(const std::string& name, std::string& error);
   /// Add (`remove` false) or remove tags of take `name`.
   bool Tag(const std::string& name, const std::vector<std::string>& tags, bool remove,

@@ -206,6 +206,39 @@ class Damage(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("note:", run("check", self.db).stdout)
 
+    def test_add_on_several_processes_is_the_serial_add(self):
+        folder = os.path.join(self.tmp, "jobs")
+        os.mkdir(folder)
+        files = []
+        for i, (first, count) in enumerate([(0, 300), (500, 900), (40, 120), (1000, 600),
+                                            (200, 200)]):
+            files.append(os.path.join(folder, "j%d.bvh" % i))
+            cut_bvh(SAMPLE, first, count, files[-1])
+        # a bad file, and the same bytes twice (the second is skipped)
+        bad = os.path.join(folder, "bad.bvh")
+        with open(bad, "w") as f:
+            f.write("HIERARCHY\nROOT Hips\n{\n")
+        files += [bad, files[1]]
+        runs = {}
+        for jobs in ("1", "3"):
+            db = os.path.join(self.tmp, "jobs-db-" + jobs)
+            r = run("add", db, *files, "--jobs", jobs)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            records = json.loads(run("list", db, "--json").stdout)
+            for record in records:
+                record.pop("added")
+            takes = {k: v for k, v in tree(db).items() if k.startswith(("takes", "series"))}
+            runs[jobs] = (r.stdout, r.stderr, records, takes)
+        serial, parallel = runs["1"], runs["3"]
+        self.assertEqual(parallel[0], serial[0])  # added ... / skipped ... lines, in order
+        self.assertEqual(parallel[1], serial[1])
+        self.assertEqual([t["name"] for t in serial[2]], ["j0", "j1", "j2", "j3", "j4"])
+        self.assertIn("skipped %s: already in the database as j1" % files[1], serial[0])
+        self.assertEqual(parallel[2], serial[2])
+        self.assertEqual(sorted(parallel[3]), ["series/00000%d.f32" % i for i in range(1, 6)] +
+                         ["takes/00000%d.h5" % i for i in range(1, 6)])
+        self.assertEqual(parallel[3], serial[3])
+
 
 @unittest.skipUnless(shutil.which("mpirun"), "mpirun is not installed (openmpi-bin)")
 class Batch(unittest.TestCase):
