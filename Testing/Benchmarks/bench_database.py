@@ -162,9 +162,16 @@ def main():
     print("%d takes, %.1f MB of BVH" % (N, size / 1e6))
     mocapdb = os.path.join(BIN, "mocap-db")
 
+    # One process, then one worker per core (the default): the same records and files.
+    serial_db = os.path.join(WORK, "db-serial")
+    seconds, r = timed([mocapdb, "add", serial_db, takes, "--stats", "--jobs", "1"])
+    print("add --jobs 1: %.1f s (%.1f takes/s), CPU %.1f s, load average %.1f; %s" % (
+        seconds, N / seconds, CPU[-1], os.getloadavg()[0], r.stderr.strip()))
     seconds, r = timed([mocapdb, "add", db, takes, "--stats"])
-    print("add: %.1f s (%.1f takes/s), load average %.1f; %s" % (
-        seconds, N / seconds, os.getloadavg()[0], r.stderr.strip()))
+    print("add (one worker per core, %d cores): %.1f s (%.1f takes/s), CPU %.1f s, load average "
+          "%.1f; %s" % (os.cpu_count(), seconds, N / seconds, CPU[-1], os.getloadavg()[0],
+                        r.stderr.strip()))
+    shutil.rmtree(serial_db, ignore_errors=True)
     print("  take files: %.1f MB for %.1f MB of BVH" % (
         sum(os.path.getsize(os.path.join(db, "takes", f))
             for f in os.listdir(os.path.join(db, "takes"))) / 1e6, size / 1e6))
