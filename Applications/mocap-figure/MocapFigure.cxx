@@ -1,5 +1,8 @@
 #include "MocapFigure.h"
 
+#include "MocapTakeArrays.h"
+#include "MocapTakeView.h"
+
 #include "vtkMocapAngleChart.h"
 #include "vtkMocapBodyJoints.h"
 #include "vtkMocapBodyMap.h"
@@ -38,6 +41,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 namespace mocap
 {
@@ -146,6 +150,55 @@ vtkSmartPointer<vtkTextActor> Text(const std::string& s, double size, const doub
 }
 } // namespace
 
+std::string BridgeMissingJoints(vtkPolyData* joints)
+{
+  mocap::TakeView view;
+  std::string error;
+  auto* parents =
+    vtkIntArray::SafeDownCast(joints->GetFieldData()->GetAbstractArray("JointParents"));
+  if (!parents || !view.Bind(joints, error))
+  {
+    return "";
+  }
+  const int n = view.Joints();
+  std::vector<bool> never(n, true);
+  for (vtkIdType f = 0; f < view.Frames(); ++f)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      never[j] = never[j] && view.Valid(f, j) == mocap::Missing;
+    }
+  }
+  vtkNew<vtkIntArray> bridged;
+  bridged->DeepCopy(parents);
+  std::string names;
+  for (int j = 0; j < n && j < bridged->GetNumberOfValues(); ++j)
+  {
+    int p = bridged->GetValue(j);
+    if (never[j] || p < 0 || p >= n || !never[p])
+    {
+      continue;
+    }
+    while (p >= 0 && p < n && never[p])
+    {
+      names += (names.empty() ? "" : ", ") + vtkMocapTake::GetJointName(joints, p);
+      p = parents->GetValue(p);
+    }
+    bridged->SetValue(j, p >= 0 && p < n ? p : -1);
+  }
+  if (names.empty())
+  {
+    return "";
+  }
+  bridged->SetName("JointParents");
+  joints->GetFieldData()->AddArray(bridged);
+  vtkNew<vtkStringArray> list; // for the figure's key
+  list->SetName("BridgedJoints");
+  list->InsertNextValue(names);
+  joints->GetFieldData()->AddArray(list);
+  return "not in the marker set: " + names + " (a straight bone is drawn across)";
+}
+
 vtkSmartPointer<vtkPolyData> SkeletonTake(
   vtkPolyData* take, const std::string& bodyMapFile, std::string& note)
 {
@@ -201,6 +254,11 @@ vtkSmartPointer<vtkPolyData> SkeletonTake(
   note = std::string("poses: the body model's joints and bones (") +
     (name && name->GetNumberOfValues() > 0 ? name->GetValue(0) + " map" : "body map") +
     "), not the markers";
+  const std::string bridged = BridgeMissingJoints(joints);
+  if (!bridged.empty())
+  {
+    note += "; " + bridged;
+  }
   return joints;
 }
 
@@ -310,7 +368,8 @@ std::string Figure::Build(vtkPolyData* take, const std::string& title, const Opt
     {
       auto poses = vtkSmartPointer<vtkMocapKeyPoseView>::New();
       std::string note;
-      poses->SetTake(SkeletonTake(take, options.BodyMapFile, note));
+      const vtkSmartPointer<vtkPolyData> body = SkeletonTake(take, options.BodyMapFile, note);
+      poses->SetTake(body);
       if (!note.empty())
       {
         in.Notes.push_back(note);
@@ -356,6 +415,23 @@ std::string Figure::Build(vtkPolyData* take, const std::string& title, const Opt
         auto key = Text(std::string("\xE2\x97\x8F ") + labels[k], 13 * s, colours[k]);
         key->SetDisplayPosition(
           static_cast<int>(W - right + 14 * s), static_cast<int>(top - 6 * s - (k + 1) * 20 * s));
+        in.ChartRenderer->AddActor2D(key);
+      }
+      if (auto* bridged = vtkStringArray::SafeDownCast(
+            body->GetFieldData()->GetAbstractArray("BridgedJoints")))
+      {
+        // Joints the markers do not give: said under the key, one name a line.
+        std::string text = "not measured,\nbone drawn across:";
+        std::stringstream names(bridged->GetValue(0));
+        std::string name;
+        while (std::getline(names, name, ','))
+        {
+          text += "\n  " + name.substr(name.find_first_not_of(' '));
+        }
+        auto key = Text(text, 11 * s, dark);
+        key->GetTextProperty()->SetVerticalJustificationToTop();
+        key->SetDisplayPosition(
+          static_cast<int>(W - right + 14 * s), static_cast<int>(top - 6 * s - 4 * 20 * s - 8 * s));
         in.ChartRenderer->AddActor2D(key);
       }
       top -= h + 6 * s;

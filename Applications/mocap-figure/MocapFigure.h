@@ -46,8 +46,17 @@ const std::vector<std::string>& PartNames();
  * The take to draw as a skeleton: `take` itself when it has bones (a `JointParents` entry that
  * is a joint); for a marker or sensor take, the body model's 15 joints with their bones
  * (vtkMocapBodyJoints with the body map of `bodyMapFile`, "" for the built-in choice) when a
- * map recognises it, and then `note` says so; otherwise `take` (its points without bones).
+ * map recognises it, and then `note` says so (and which joints BridgeMissingJoints spans);
+ * otherwise `take` (its points without bones).
  */
+/**
+ * A body model's take in which some joints are never seen (a marker set with no knee
+ * markers): each joint whose parent is never seen is hung on its nearest seen ancestor, so
+ * that the hip and the foot are joined by a straight bone instead of nothing. Changes
+ * `joints`' JointParents; returns "" or a sentence naming the joints bridged.
+ */
+std::string BridgeMissingJoints(vtkPolyData* joints);
+
 vtkSmartPointer<vtkPolyData> SkeletonTake(
   vtkPolyData* take, const std::string& bodyMapFile, std::string& note);
 

@@ -163,5 +163,43 @@ class MocapFigure(unittest.TestCase):
         self.assertFalse(os.path.exists(os.path.join(self.dir, "v.png")))
         self.assertIn("ffmpeg is not installed (apt-get install ffmpeg)", r.stderr)
 
+    def test_figures_in_one_window_are_the_figures_made_alone(self):
+        # A worker draws its figures one after another in one reused window: nothing of a
+        # figure may stay in the next one (renderers, camera, scales, text). Two different
+        # takes, each first in its own process, then both in one; the PNGs are written with
+        # the same settings, so equal pixels are equal bytes.
+        other = os.path.join(DATA, "bvh-python", "test_mocapbank.bvh") if DATA else ""
+        if not os.path.isfile(other):
+            other = os.path.join(SOURCE, "Data", "01_01.bvh")
+        copy = os.path.join(self.dir, "second.bvh")  # the title names the file: the same
+        shutil.copy(SAMPLE, copy)
+        alone = []
+        for i, take in enumerate([other, copy]):
+            out = os.path.join(self.dir, "alone%d.png" % i)
+            r = run([take, "-o", out, "--size", "800x450"])
+            self.assertEqual(r.returncode, 0, r.stderr)
+            alone.append(out)
+        folder = os.path.join(self.dir, "together")
+        r = run([other, copy, "-o", folder + "/", "--size", "800x450", "-j", "1"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        together = [os.path.join(folder, os.path.splitext(os.path.basename(other))[0] + ".png"),
+                    os.path.join(folder, "second.png")]
+        for a, b in zip(alone, together):
+            with open(a, "rb") as fa, open(b, "rb") as fb:
+                self.assertEqual(fa.read(), fb.read(), b + " differs from " + a)
+
+    @unittest.skipUnless(DATA and os.path.isfile(os.path.join(
+        DATA, "opensim-models/Pipelines/Gait2354_Simbody/subject01_walk1.trc")), "no corpus")
+    def test_joints_the_markers_do_not_give_are_bridged(self):
+        # Gait2354's walking trial has no knee markers (thigh and shank clusters only): the
+        # hips and feet are joined across the missing knees, and the figure says so.
+        walk = os.path.join(DATA, "opensim-models/Pipelines/Gait2354_Simbody/subject01_walk1.trc")
+        out = os.path.join(self.dir, "walk1.png")
+        r = run([walk, "-o", out, "--parts", "poses", "--size", "800x300"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("not in the marker set: RightKnee, LeftKnee (a straight bone is drawn "
+                      "across)", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
