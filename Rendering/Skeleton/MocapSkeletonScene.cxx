@@ -152,7 +152,9 @@ void CameraFrame(int preset, const Eigen::Vector3d& up, const Eigen::Vector3d& f
     {
       if (!motionMatters)
       {
-        toCamera = right;
+        // Standing (a static trial, a T-pose): from the front right, half way between the
+        // front and the side, so that arms held out and the legs' sagittal shape both read.
+        toCamera = (facing + right).normalized();
         break;
       }
       // Across the motion, from the side the body's right mostly faces (so a walk to the

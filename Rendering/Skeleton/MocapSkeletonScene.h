@@ -43,7 +43,8 @@ MOCAPVTKRENDERINGSKELETON_EXPORT double NiceStep(double span, int divisions);
 /// Camera presets shared by the skeleton and key-pose views.
 enum CameraPreset
 {
-  Auto = 0,  ///< across the main direction of motion (the body's side when it barely moves)
+  Auto = 0,  ///< across the main direction of motion (from the front right when it barely
+             ///< moves: half way between Front and Side)
   Front = 1, ///< in front of the body, looking at its face
   Side = 2,  ///< on the body's right, looking at its right side
   Top = 3    ///< above, looking down, the body's front at the top of the picture

@@ -91,6 +91,7 @@ struct vtkMocapKeyPoseView::Internals
   std::vector<double> Times;
   vtkSmartPointer<vtkRenderWindow> Window;
   std::vector<vtkSmartPointer<vtkRenderer>> Renderers;
+  std::vector<vtkSmartPointer<vtkPolyData>> Skeletons; // the pose of each renderer
   // Kept alive while the renderers show them.
   std::vector<vtkSmartPointer<vtkObject>> Keep;
 };
@@ -237,6 +238,7 @@ void vtkMocapKeyPoseView::Clear()
     }
   }
   in.Renderers.clear();
+  in.Skeletons.clear();
   in.Keep.clear();
   in.Window = nullptr;
 }
@@ -278,6 +280,7 @@ void vtkMocapKeyPoseView::Build(vtkRenderWindow* window, const double viewport[4
     view->AddToRenderer(renderer);
     in.Keep.push_back(skeleton.Get());
     in.Keep.push_back(view.Get());
+    in.Skeletons.push_back(skeleton->GetOutput());
     if (in.Reference)
     {
       vtkNew<vtkMocapSkeleton> ghostSkeleton;
@@ -336,12 +339,69 @@ void vtkMocapKeyPoseView::Build(vtkRenderWindow* window, const double viewport[4
     window->AddRenderer(renderer);
     in.Renderers.push_back(renderer.Get());
   }
-  for (vtkRenderer* renderer : empty)
+  if (reference)
   {
-    if (reference)
+    // One scale for the strip, large enough for the widest and the tallest pose (a T-pose
+    // seen from the front, a marker cloud wider than it is tall) in its panel.
+    const int* size = window->GetSize();
+    const double aspect = size[1] > 0 && viewport[3] > viewport[1]
+      ? (width * size[0]) / ((viewport[3] - viewport[1]) * size[1])
+      : 1.0;
+    double scale = reference->GetParallelScale();
+    for (int i = 0; i < n; ++i)
     {
-      // The floor where the strip's first drawn pose stands, seen the same way.
-      renderer->GetActiveCamera()->DeepCopy(reference);
+      vtkCamera* camera = in.Renderers[i]->GetActiveCamera();
+      vtkPolyData* pose = in.Skeletons[i];
+      if (std::find(empty.begin(), empty.end(), in.Renderers[i].Get()) != empty.end())
+      {
+        continue;
+      }
+      double f[3], p[3], up[3], d[3], right[3];
+      camera->GetFocalPoint(f);
+      camera->GetPosition(p);
+      camera->GetViewUp(up);
+      for (int k = 0; k < 3; ++k)
+      {
+        d[k] = f[k] - p[k];
+      }
+      right[0] = d[1] * up[2] - d[2] * up[1];
+      right[1] = d[2] * up[0] - d[0] * up[2];
+      right[2] = d[0] * up[1] - d[1] * up[0];
+      const double rn = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+      const double un = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+      if (!(rn > 0) || !(un > 0))
+      {
+        continue;
+      }
+      vtkDataArray* valid = pose->GetPointData()->GetArray(mocap::arrays::Valid);
+      for (vtkIdType j = 0; j < pose->GetNumberOfPoints(); ++j)
+      {
+        double x[3];
+        pose->GetPoint(j, x);
+        if ((valid && valid->GetTuple1(j) == 0) || !std::isfinite(x[0] + x[1] + x[2]))
+        {
+          continue;
+        }
+        double across = 0, along = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+          across += (x[k] - f[k]) * right[k] / rn;
+          along += (x[k] - f[k]) * up[k] / un;
+        }
+        // 8 % of margin around the pose.
+        scale = std::max(scale, 1.08 * std::abs(along));
+        scale = std::max(scale, 1.08 * std::abs(across) / std::max(aspect, 1e-6));
+      }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      vtkCamera* camera = in.Renderers[i]->GetActiveCamera();
+      if (std::find(empty.begin(), empty.end(), in.Renderers[i].Get()) != empty.end())
+      {
+        // The floor where the strip's first drawn pose stands, seen the same way.
+        camera->DeepCopy(reference);
+      }
+      camera->SetParallelScale(scale);
     }
   }
 }

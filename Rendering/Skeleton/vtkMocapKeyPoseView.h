@@ -16,7 +16,9 @@
  * - CameraPreset (default Auto), found for the first pose and used for all (each centred on its
  *   pose, one scale): Auto looks across the main direction of motion of the take's
  *   first joint (the root), from the body's right; when the root moves less than half the
- *   body's height, from the body's right side. Front, Side (from the right), Top (front up).
+ *   body's height, from the front right (half way between Front and Side). Front, Side (from
+ *   the right), Top (front up). The scale is the body's height, enlarged when a pose is wider
+ *   (or taller) than its panel shows, so every pose is whole.
  * - Background (default white).
  * - LabelFontSize (pixels, default 16).
  */

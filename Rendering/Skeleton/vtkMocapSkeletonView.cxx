@@ -169,7 +169,9 @@ void vtkMocapSkeletonView::FitToTake(vtkPolyData* take)
   }
   in.Fitted = true;
   in.Floor = lo;
-  in.Height = std::max(hi - lo, 1e-9);
+  // A body lying flat (or a chain on the floor): its size, not its height, scales the view.
+  const double flat = std::max(amax - amin, bmax - bmin);
+  in.Height = std::max(hi - lo < 0.1 * flat ? flat : hi - lo, 1e-9);
   const double margin = 0.5 * in.Height;
   in.GroundMin[0] = amin - margin;
   in.GroundMin[1] = bmin - margin;

@@ -248,4 +248,36 @@ TEST(KeyPoseView, FirstPoseWithNoJointSeen)
   EXPECT_GT(SkeletonPixels(image, 300, 600), 300);
   EXPECT_EQ(SkeletonPixels(image, 0, 300), 0);
 }
+
+// Narrow panels and a pose wider than tall (CMU 01_01 starts near a T-pose; seen from the
+// front): the strip's one scale fits every pose whole, so no skeleton pixel touches a panel's
+// left or right edge (the scale was the body's height alone, and the arms were cut).
+TEST(KeyPoseView, WidePosesFitTheirPanels)
+{
+  MOCAP_DISPLAY_OR_SKIP();
+  MOCAP_CORPUS_FILE_OR_SKIP(path, "assimp-BVH/01_01.bvh");
+  vtkNew<vtkMocapBVHReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkNew<vtkMocapKeyPoseView> poses;
+  poses->SetTake(reader->GetOutput());
+  poses->SetCameraPreset(vtkMocapKeyPoseView::Front);
+  for (double t : { 0.0, 0.02, 0.04, 0.06 })
+  {
+    poses->AddTime(t);
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(400, 300); // panels of 100 x 300 pixels
+  const double all[4] = { 0, 0, 1, 1 };
+  poses->Build(window, all);
+  auto image = mocap::testing::Capture(window);
+  mocap::testing::CompareWithBaseline(image, "", "KeyPoseView_wide_poses");
+  for (int panel = 0; panel < 4; ++panel)
+  {
+    EXPECT_GT(SkeletonPixels(image, 100 * panel, 100 * panel + 100), 100) << panel;
+    EXPECT_EQ(SkeletonPixels(image, 100 * panel, 100 * panel + 2), 0) << panel;
+    EXPECT_EQ(SkeletonPixels(image, 100 * panel + 98, 100 * panel + 100), 0) << panel;
+  }
+}
 #endif
