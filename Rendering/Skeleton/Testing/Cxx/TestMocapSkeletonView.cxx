@@ -96,6 +96,11 @@ TEST(SkeletonScene, CameraPresets)
   mocap::scene::CameraFrame(mocap::scene::Auto, up, facing, Eigen::Vector3d::UnitX(), true,
     toCamera, viewUp);
   EXPECT_NEAR(std::abs(toCamera.z()), c, 1e-12);
+  // Standing still: from the front right, half way between front (+Z) and right (-X).
+  mocap::scene::CameraFrame(mocap::scene::Auto, up, facing, facing, false, toCamera, viewUp);
+  EXPECT_NEAR(toCamera.z(), c * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(toCamera.x(), -c * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(toCamera.y(), s, 1e-12);
 }
 
 #ifdef MOCAP_HAVE_BVH
