@@ -175,6 +175,7 @@ void vtkMocapAngleChart::Rebuild(const std::string& valueName)
     {
       continue;
     }
+    bool any = false;
     for (vtkIdType i = 0; i < column->GetNumberOfTuples(); ++i)
     {
       const double v = column->GetTuple1(i);
@@ -182,6 +183,7 @@ void vtkMocapAngleChart::Rebuild(const std::string& valueName)
       {
         lo = std::min(lo, v);
         hi = std::max(hi, v);
+        any = true;
       }
     }
     const std::string name = this->Series->GetColumnName(c) ? this->Series->GetColumnName(c) : "";
@@ -195,7 +197,17 @@ void vtkMocapAngleChart::Rebuild(const std::string& valueName)
     {
       line->GetPen()->SetLineType(vtkPen::DASH_LINE);
     }
-    line->SetLabel(name);
+    if (!any)
+    {
+      // A series with no value at all (a row the body map cannot make): said in the key,
+      // in grey, rather than listed in a colour no line has.
+      line->SetColor(150, 150, 150, 255);
+      line->SetLabel(name + " (no data)");
+    }
+    else
+    {
+      line->SetLabel(name);
+    }
   }
   if (!(hi >= lo))
   {

@@ -8,7 +8,8 @@
  *   vtkMocapIndexDerivative): one line per row (field data `RowNames`) of the array its field
  *   data `ValueArray` names, x = the image's time axis (origin + i * spacing, seconds);
  * - SetSeries(table): column 0 is time in seconds, every other numeric column a line.
- * NaN values (missing data) leave gaps. Lines are coloured by body part and dashed for the
+ * NaN values (missing data) leave gaps; a series with no value at all is grey and labelled
+ * "NAME (no data)". Lines are coloured by body part and dashed for the
  * left side (a name starting "Left" or "L" + capital), so a grey-scale print still reads.
  *
  * The y axis title comes from the value name: `Angle` "angle (°)", `AngularVelocity`
