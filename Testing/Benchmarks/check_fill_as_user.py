@@ -8,7 +8,8 @@ For every take of the corpus it can read (or the ones given with --take):
   with h5py; marker takes (C3D, TRC) go to `.trc` and gaps are hidden by blanking the fields;
   the same marker gaps are also hidden through `.h5` (made from that TRC) with `Valid` 0, and
   the two routes must give the same fill;
-* `mocap-fill` (Auto, and --method spline) fills them; the filled samples are compared with the
+* `mocap-fill` (Auto, and --method spline) fills them, and every other method (Bezier with
+  alpha auto, 5 and fit, linear, PCHIP, rigid, PCA) must fill them too, with the same checks; the filled samples are compared with the
   hidden truth and with a not-a-knot cubic spline solved here (dense numpy system on the second
   derivatives, through the joint's measured samples, 60 each side of the gap);
 * `Valid`: hidden samples 2, every other flag as it was; measured samples bit for bit;
@@ -16,6 +17,7 @@ For every take of the corpus it can read (or the ones given with --take):
   length of its segment over the frames where both ends are measured, to 1e-9 relative (the
   spline solved here gets the same restoration before it is compared);
 * the paper's Bezier (alpha 5 and 10, and alpha = auto on a parabola) on a take made for it;
+* TRC blanks written the ways a user may (empty, spaces, NaN, one coordinate, a short row);
 * joint limits: an elbow bent backwards in a BVH is brought back to its limit by
   `mocap-fill --limits default`, the other frames untouched, the segment lengths kept.
 
@@ -244,12 +246,30 @@ def rmse(errors):
 
 # ----------------------------------------------------------------------------- checks
 
-def fill_and_check(ctx, label, source, hidden, gaps, pos, valid, parents, method="auto"):
+OTHER_METHODS = [("bezier", "auto"), ("bezier", "5"), ("bezier", "fit"), ("linear", None),
+                 ("pchip", None), ("rigid", None), ("pca", None)]
+
+
+def other_methods(ctx, label, hidden, gaps, pos, valid, parents):
+    """Every other method (and alpha) fills every hidden sample of the take, no method refuses
+    it, and the Valid, bit-for-bit and length checks hold for each."""
+    for method, alpha in OTHER_METHODS:
+        fill_and_check(ctx, label, None, hidden, gaps, pos, valid, parents, method, alpha)
+
+
+def fill_and_check(ctx, label, source, hidden, gaps, pos, valid, parents, method="auto",
+                   alpha=None):
     """Run mocap-fill on `hidden` (a .h5 or .trc with the gaps hidden), write .h5, check Valid,
     bit-for-bit measured samples, lengths; return (filled positions, output Valid)."""
-    out = os.path.join(ctx.tmp, "%s-%s.h5" % (label, method))
+    if alpha is not None:
+        method_label = "%s alpha=%s" % (method, alpha)
+        extra = ["--alpha", alpha]
+    else:
+        method_label, extra = method, []
+    out = os.path.join(ctx.tmp, "%s-%s.h5" % (label, method_label.replace(" ", "-")))
     report = out + ".csv"
-    run(ctx.bin, "mocap-fill", hidden, out, "--method", method, "--report", report)
+    run(ctx.bin, "mocap-fill", hidden, out, "--method", method, "--report", report, *extra)
+    method = method_label
     fpos, fvalid, _, _ = read_h5(out)
     hid = hidden_mask(valid.shape, gaps)
     ok_hidden = (fvalid[hid] == 2).all()
@@ -339,6 +359,7 @@ def skeleton_take(ctx, path):
                            parents, "auto")
     fs, _ = fill_and_check(ctx, label + " (h5 Valid 0)", path, hidden, gaps, truth, valid,
                            parents, "spline")
+    other_methods(ctx, label + " (h5 Valid 0)", hidden, gaps, truth, valid, parents)
     lengths = segment_lengths(truth, valid, hidden_mask(valid.shape, gaps), parents)
     accuracy(ctx, label, gaps, truth, measured, fa, fs, h5_units(h5), lengths, parents)
 
@@ -366,6 +387,7 @@ def marker_take(ctx, path):
     fs, _ = fill_and_check(ctx, label + " (TRC blank)", path, blank, gaps, truth, valid, None,
                            "spline")
     ha, hv = fill_and_check(ctx, label + " (h5 Valid 0)", path, hidden, gaps, truth, valid, None)
+    other_methods(ctx, label + " (TRC blank)", blank, gaps, truth, valid, None)
     diff = float(np.nanmax(np.abs(np.where(va[..., None] >= 1, fa - ha, 0.0))))
     check(diff == 0 and np.array_equal(va, hv), "%s: TRC blank fields and h5 Valid 0 give the "
           "same fill (max difference %.3g)" % (label, diff))
@@ -418,6 +440,41 @@ def paper_formula(ctx):
     err = float(np.abs(got[s + 1:e, 1] - b[s + 1:e]).max())
     check(err <= 1e-6, "Bezier alpha=auto on a parabola along a line comes back exactly "
           "(worst %.2g mm)" % err)
+    return path
+
+
+def trc_blank_variants(ctx, path):
+    """The ways a user may blank a marker in a TRC: empty fields, fields of spaces, NaN, only
+    one coordinate blank, the last marker's fields dropped from the row. Each must read as that
+    marker missing in frames 40..49 and be filled (Valid 2), nothing else."""
+    with open(path) as f:
+        lines = f.read().split("\n")
+    head = next(i for i, line in enumerate(lines) if line.startswith("Frame#"))
+    variants = {
+        "empty fields": (0, lambda f: f[:2] + ["", "", ""] + f[5:]),
+        "spaces": (0, lambda f: f[:2] + [" ", " ", " "] + f[5:]),
+        "NaN": (0, lambda f: f[:2] + ["NaN", "NaN", "NaN"] + f[5:]),
+        "only X blank": (0, lambda f: f[:2] + [""] + f[3:]),
+        "last marker dropped from the row": (2, lambda f: f[:8]),
+    }
+    for name, (marker, edit) in variants.items():
+        out_lines, row = list(lines), -1
+        for i in range(head + 2, len(out_lines)):
+            if not out_lines[i].strip():
+                continue
+            row += 1
+            if 40 <= row <= 49:
+                out_lines[i] = "\t".join(edit(out_lines[i].split("\t")))
+        blank = os.path.join(ctx.tmp, "variant.trc")
+        with open(blank, "w") as f:
+            f.write("\n".join(out_lines))
+        out = os.path.join(ctx.tmp, "variant.h5")
+        run(ctx.bin, "mocap-fill", blank, out)
+        _, valid, _, _ = read_h5(out)
+        want = np.ones(valid.shape, valid.dtype)
+        want[40:50, marker] = 2
+        check(np.array_equal(valid, want), "TRC blanked by %s: read as missing and filled "
+              "(Valid 2 on exactly those 10 samples)" % name)
 
 
 def joint_limits(ctx, bvh):
@@ -570,7 +627,9 @@ def main():
         except RuntimeError as e:
             check(False, "%s: %s" % (path, e))
     print("== the paper's formula on a take made for it")
-    paper_formula(ctx)
+    made = paper_formula(ctx)
+    print("== TRC blank fields, written the ways a user may")
+    trc_blank_variants(ctx, made)
     bvh = os.path.join(args.data, "assimp-BVH/01_01.bvh")
     if os.path.exists(bvh):
         print("== joint limits on impossible poses: " + bvh)
