@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <map>
 
 #include <fcntl.h>
@@ -312,6 +313,11 @@ void PrepareTakes(const db::Database& db, const std::vector<AddUnit>& units,
         if (Decode(w.Buffer.substr(sizeof size, size), units.size(), index, r, error))
         {
           ready[index] = std::move(r);
+        }
+        else
+        {
+          // Cannot happen short of a bug; the unit it was for is reported below as lost.
+          std::cerr << "mocap-db: " << error << "\n";
         }
         w.Buffer.erase(0, sizeof size + size);
       }
