@@ -333,25 +333,32 @@ def accuracy(ctx, label, gaps, truth, measured, fpos_auto, fpos_spline, unit, le
               "(worst %.1e relative)" % (label, length, d["agree"]))
 
 
-def skeleton_take(ctx, path):
-    label = os.path.basename(path)
-    h5 = os.path.join(ctx.tmp, label + ".h5")
-    table = os.path.join(ctx.tmp, label + ".csv")
-    run(ctx.bin, "mocap-convert", path, h5)
-    run(ctx.bin, "mocap-convert", h5, table)
-    names, truth, _ = read_table(table)
-    with h5py.File(h5, "r") as f:
-        t = h5_take(f)
-        frames, joints = int(t.attrs["frames"]), int(t.attrs["joints"])
-        valid = t["point_data/Valid"][...].reshape(frames, joints)
-        parents = np.asarray(h5_array(t["field_data/JointParents"])).reshape(-1)
+def gaps_of_every_length(ctx, label, valid):
+    """(measured mask, the gaps of every length of ctx.lengths), said so when there is none."""
     measured = valid >= 1
     taken = np.zeros(measured.shape, bool)
     gaps = []
     for length in ctx.lengths:
         gaps += choose_gaps(measured, length, ctx.gaps, ctx.rng, taken)
     if not gaps:
-        print("skip  %s: no room for gaps (%d frames)" % (label, frames))
+        print("skip  %s: no room for gaps (%d frames)" % (label, valid.shape[0]))
+    return measured, gaps
+
+
+def skeleton_take(ctx, path):
+    label = os.path.basename(path)
+    h5 = os.path.join(ctx.tmp, label + ".h5")
+    table = os.path.join(ctx.tmp, label + ".csv")
+    run(ctx.bin, "mocap-convert", path, h5)
+    run(ctx.bin, "mocap-convert", h5, table)
+    _, truth, _ = read_table(table)
+    with h5py.File(h5, "r") as f:
+        t = h5_take(f)
+        frames, joints = int(t.attrs["frames"]), int(t.attrs["joints"])
+        valid = t["point_data/Valid"][...].reshape(frames, joints)
+        parents = np.asarray(h5_array(t["field_data/JointParents"])).reshape(-1)
+    measured, gaps = gaps_of_every_length(ctx, label, valid)
+    if not gaps:
         return
     hidden = os.path.join(ctx.tmp, label + "-hidden.h5")
     hide_in_h5(h5, hidden, gaps)
@@ -370,14 +377,9 @@ def marker_take(ctx, path):
     run(ctx.bin, "mocap-convert", path, trc)
     h5 = os.path.join(ctx.tmp, label + ".h5")
     run(ctx.bin, "mocap-convert", trc, h5)
-    truth, valid, _, names = read_h5(h5)
-    measured = valid >= 1
-    taken = np.zeros(measured.shape, bool)
-    gaps = []
-    for length in ctx.lengths:
-        gaps += choose_gaps(measured, length, ctx.gaps, ctx.rng, taken)
+    truth, valid, _, _ = read_h5(h5)
+    measured, gaps = gaps_of_every_length(ctx, label, valid)
     if not gaps:
-        print("skip  %s: no room for gaps (%d frames)" % (label, truth.shape[0]))
         return
     blank = os.path.join(ctx.tmp, label + "-blank.trc")
     blank_in_trc(trc, blank, gaps)
@@ -499,12 +501,7 @@ def joint_limits(ctx, bvh):
     elbow = next(n for n in order if n in ("LeftForeArm", "LeftElbow", "lelbow", "LeftLowArm"))
     lines = motion.strip("\n").split("\n")
     body = lines[2:]
-    base = os.path.join(ctx.tmp, "limits-base.bvh")
-    with open(base, "w") as f:
-        f.write(text)
-    angles0 = os.path.join(ctx.tmp, "limits-base.csv")
-    run(ctx.bin, "mocap-angles", base, angles0)
-    names, a0 = read_angles(angles0)
+    base, names, a0 = bvh_angles(ctx, "limits-base", text)
     fcol = names.index("LeftElbow.flexion")
     # Find the channel that straightens the elbow: try +-30 degrees on each rotation channel.
     c0, chans = start[elbow]
@@ -514,12 +511,7 @@ def joint_limits(ctx, bvh):
             continue
         for sign in (1, -1):
             trial = bent_bvh(head, lines, body, c0 + i, sign * 30.0, range(0, 1))
-            p = os.path.join(ctx.tmp, "limits-try.bvh")
-            with open(p, "w") as f:
-                f.write(trial)
-            out = os.path.join(ctx.tmp, "limits-try.csv")
-            run(ctx.bin, "mocap-angles", p, out)
-            _, a1 = read_angles(out)
+            _, _, a1 = bvh_angles(ctx, "limits-try", trial)
             change = a1[0, fcol] - a0[0, fcol]
             if best is None or change < best[0]:
                 best = (change, c0 + i, sign)
@@ -528,12 +520,7 @@ def joint_limits(ctx, bvh):
     bent_frames = range(100, 150)
     need = (a0[100:150, fcol].max() + 20.0) * abs(30.0 / best[0])
     bent = bent_bvh(head, lines, body, column, sign * need, bent_frames)
-    bent_path = os.path.join(ctx.tmp, "limits-bent.bvh")
-    with open(bent_path, "w") as f:
-        f.write(bent)
-    ab = os.path.join(ctx.tmp, "limits-bent.csv")
-    run(ctx.bin, "mocap-angles", bent_path, ab)
-    _, a1 = read_angles(ab)
+    bent_path, _, a1 = bvh_angles(ctx, "limits-bent", bent)
     out = os.path.join(ctx.tmp, "limits-fixed.h5")
     r = run(ctx.bin, "mocap-fill", bent_path, out, "--limits", "default")
     fixed_angles = os.path.join(ctx.tmp, "limits-fixed.csv")
@@ -571,6 +558,16 @@ def joint_limits(ctx, bvh):
             worst = max(worst, float(np.max(np.abs(l1 - l0) / np.maximum(l0, 1e-12))))
     check(worst <= 1e-9, "joint limits: segment lengths kept (worst %.2g relative)" % worst)
     print("      " + r.stdout.strip().replace("\n", "\n      "))
+
+
+def bvh_angles(ctx, name, text):
+    """Write the BVH `text` as NAME.bvh and return (its path, mocap-angles' columns, values)."""
+    path = os.path.join(ctx.tmp, name + ".bvh")
+    with open(path, "w") as f:
+        f.write(text)
+    table = os.path.join(ctx.tmp, name + ".csv")
+    run(ctx.bin, "mocap-angles", path, table)
+    return (path,) + read_angles(table)
 
 
 def read_angles(path):
