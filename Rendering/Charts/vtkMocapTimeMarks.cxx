@@ -9,9 +9,14 @@
 #include "vtkPen.h"
 #include "vtkStringArray.h"
 #include "vtkTextProperty.h"
+#include "vtkTransform2D.h"
+#include "vtkMatrix3x3.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMocapTimeMarks);
 
@@ -71,8 +76,23 @@ bool vtkMocapTimeMarks::Paint(vtkContext2D* painter)
   }
   // The painter's pen is shared: whatever drew before may have left it off.
   painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
+  // Labels of events close in time would overprint each other: a label goes on the first
+  // line (from the top) where the label before it has ended, in pixels of the plot. The width
+  // of a label is estimated from its characters (11-pixel text: about 6.5 pixels each).
+  const vtkMatrix3x3* m = painter->GetTransform() ? painter->GetTransform()->GetMatrix() : nullptr;
+  const double xScale = m ? std::abs(m->GetElement(0, 0)) : 1.0;
+  const double yScale = m ? std::abs(m->GetElement(1, 1)) : 1.0;
+  std::vector<const Event*> order;
   for (const Event& e : this->Events)
   {
+    order.push_back(&e);
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [](const Event* a, const Event* b) { return a->Time < b->Time; });
+  std::vector<double> rowEnds; // the right end of the last label of each line, in pixels
+  for (const Event* event : order)
+  {
+    const Event& e = *event;
     const bool left = e.Context.rfind("Left", 0) == 0 || e.Context.rfind("left", 0) == 0;
     const bool right = e.Context.rfind("Right", 0) == 0 || e.Context.rfind("right", 0) == 0;
     if (left)
@@ -103,7 +123,20 @@ bool vtkMocapTimeMarks::Paint(vtkContext2D* painter)
       // The label just right of the line, near the top; a side letter keeps L/R apart
       // when colours are not seen.
       const std::string side = left ? "L " : (right ? "R " : "");
-      painter->DrawString(x, y1, side + e.Label);
+      const std::string shown = side + e.Label;
+      const double px = e.Time * xScale;
+      std::size_t row = 0;
+      while (row < rowEnds.size() && rowEnds[row] + 3.0 > px)
+      {
+        ++row;
+      }
+      if (row == rowEnds.size())
+      {
+        rowEnds.push_back(0.0);
+      }
+      rowEnds[row] = px + 6.5 * static_cast<double>(shown.size());
+      const double down = yScale > 0 ? row * 13.0 / yScale : 0.0;
+      painter->DrawString(x, static_cast<float>(y1 - down), shown);
     }
   }
   if (std::isfinite(this->CursorTime))

@@ -5,7 +5,8 @@
  *
  * Drawn in the chart's data coordinates, x in seconds, over the y range [YMin, YMax]. Events
  * are thin lines coloured by context (Left orange, Right blue, otherwise dark grey, the
- * skeleton view's side colours) with their label at the top; the cursor is a thick dark red
+ * skeleton view's side colours) with their label at the top (a label that would overprint the
+ * one before it goes a line lower); the cursor is a thick dark red
  * line; the selection a translucent blue band. The plot has no bounds of its own, so it never
  * changes the chart's axis ranges.
  *
