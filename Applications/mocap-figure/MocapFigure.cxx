@@ -274,6 +274,37 @@ std::string Figure::Build(vtkPolyData* take, const std::string& title, const Opt
   {
     return "the take has no frames";
   }
+  // One time base for the whole figure: the strips and the plot are on the take's rate grid
+  // (frame / rate), so the poses must be too. A take whose rows keep times of their own off
+  // that grid (OpenSim's std_walking2_markers.trc: every 10th row of a 250 Hz take, times 0 to
+  // 4.992 s, DataRate still 250) is drawn on the grid, and the figure says so.
+  std::string titled = title;
+  vtkSmartPointer<vtkPolyData> onGrid = take;
+  if (auto* own = vtkDataArray::SafeDownCast(
+        take->GetFieldData()->GetAbstractArray(mocap::arrays::FrameTimes)))
+  {
+    const vtkIdType frames = vtkMocapTake::GetNumberOfFrames(take);
+    const double rate = vtkMocapTake::GetFrameRate(take);
+    const double start = vtkMocapTake::GetStartTime(take);
+    bool off = false;
+    for (vtkIdType f = 0; rate > 0 && f < frames && f < own->GetNumberOfTuples(); ++f)
+    {
+      off = off || !(std::abs(own->GetComponent(f, 0) - (start + f / rate)) <= 0.5 / rate);
+    }
+    if (off)
+    {
+      onGrid = vtkSmartPointer<vtkPolyData>::New();
+      onGrid->ShallowCopy(take);
+      onGrid->GetFieldData()->RemoveArray(mocap::arrays::FrameTimes);
+      char text[256];
+      std::snprintf(text, sizeof(text),
+        "times are frame / %g Hz: the file's own frame times (%g to %g s) are off that grid",
+        rate, own->GetComponent(0, 0), own->GetComponent(own->GetNumberOfTuples() - 1, 0));
+      in.Notes.push_back(text);
+      titled += std::string("   (") + text + ")";
+    }
+  }
+  take = onGrid;
   const double s = options.Dpi / 96.0;
   const int W = options.Width, H = options.Height;
   in.Window->SetSize(W, H);
@@ -356,7 +387,7 @@ std::string Figure::Build(vtkPolyData* take, const std::string& title, const Opt
   vtkContextScene* scene = in.ChartActor->GetScene();
   const double dark[3] = { 0.1, 0.1, 0.1 };
 
-  auto title_ = Text(title, 18 * s, dark);
+  auto title_ = Text(titled, 18 * s, dark);
   title_->GetTextProperty()->BoldOn();
   title_->SetDisplayPosition(static_cast<int>(12 * s), static_cast<int>(H - 30 * s));
   in.ChartRenderer->AddActor2D(title_);

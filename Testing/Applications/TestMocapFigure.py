@@ -201,5 +201,25 @@ class MocapFigure(unittest.TestCase):
                       "across)", r.stderr)
 
 
+    @unittest.skipUnless(DATA and os.path.isfile(os.path.join(
+        DATA, "opensim-core/OpenSim/Common/Test/std_walking2_markers.trc")), "no corpus")
+    def test_own_frame_times_off_the_rate_grid(self):
+        # Every 10th row of walking2 at 250 Hz, each row keeping its time (0, 0.04, ... 4.992
+        # s; MANIFEST.md): the strips are on the 250 Hz grid, so the poses are too (they were
+        # picked on the grid and drawn at the rows' own times: empty panels), and it is said.
+        trc = os.path.join(DATA, "opensim-core/OpenSim/Common/Test/std_walking2_markers.trc")
+        out = os.path.join(self.dir, "std.png")
+        r = run([trc, "-o", out, "--size", "800x600"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("times are frame / 250 Hz: the file's own frame times (0 to 4.992 s) are "
+                      "off that grid", r.stderr)
+        # A take whose own times are on its grid gets no such note.
+        walk = os.path.join(DATA, "opensim-models/Pipelines/Gait2354_Simbody/subject01_walk1.trc")
+        if os.path.isfile(walk):
+            r = run([walk, "-o", out, "--size", "800x600"])
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("off that grid", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
