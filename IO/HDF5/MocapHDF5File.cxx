@@ -1124,9 +1124,12 @@ namespace
 {
 // The reverse of WriteFilteredChunks: large datasets stored with exactly the writer's pipeline
 // (shuffle, deflate, Fletcher-32; file type = memory type) are read chunk by chunk with
-// H5Dread_chunk and verified, inflated and unshuffled on all cores. Returns 1 when done, 0 to
-// let H5Dread do it (any other layout), -1 on a damaged chunk (with `error`).
-int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::string& error)
+// H5Dread_chunk and verified, inflated and unshuffled on all cores. Rows [firstRow, firstRow +
+// rowCount) go to `out` (rowCount = 0: to the end); firstRow must be a multiple of the chunk
+// rows. Returns 1 when done, 0 to let H5Dread do it (any other layout or range), -1 on a
+// damaged chunk (with `error`).
+int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::string& error,
+  std::uint64_t firstRow = 0, std::uint64_t rowCount = 0)
 {
   Handle space(H5Dget_space(dataset));
   Handle dcpl(H5Dget_create_plist(dataset));
@@ -1160,7 +1163,13 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
   {
     return 0;
   }
-  const std::uint64_t rows = dims[0];
+  if (firstRow % chunk[0] != 0 || firstRow >= dims[0] ||
+    (rowCount > 0 && rowCount > dims[0] - firstRow))
+  {
+    return 0;
+  }
+  // `rows`: the end of the range (rows past it in its last chunk are not stored).
+  const std::uint64_t rows = rowCount > 0 ? firstRow + rowCount : dims[0];
   const std::uint64_t chunks = (rows + chunk[0] - 1) / chunk[0];
   const std::size_t largestStored = compressBound(static_cast<uLong>(chunkBytes)) + 4;
   threads = threads > 0 ? threads : DefaultThreads();
@@ -1169,7 +1178,9 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
   const std::uint64_t batch = 4 * threads;
   std::vector<std::vector<unsigned char>> stored(batch);
   std::vector<std::string> problems(batch);
-  for (std::uint64_t first = 0; first < chunks; first += batch)
+  // One inflate buffer per thread for all batches (fresh ones cost page faults and zeroing).
+  std::vector<std::vector<unsigned char>> inflated(static_cast<std::size_t>(threads));
+  for (std::uint64_t first = firstRow / chunk[0]; first < chunks; first += batch)
   {
     const std::uint64_t last = std::min(chunks, first + batch);
     for (std::uint64_t c = first; c < last; ++c)
@@ -1189,9 +1200,10 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
       }
     }
     ParallelRanges(last - first, threads,
-                   [&](int, std::size_t low, std::size_t high)
+                   [&](int range, std::size_t low, std::size_t high)
                    {
-                     std::vector<unsigned char> shuffled(chunkBytes);
+                     std::vector<unsigned char>& shuffled = inflated[range];
+                     shuffled.resize(chunkBytes);
                      for (std::uint64_t c = first + low; c < first + high; ++c)
                      {
                        std::vector<unsigned char>& raw = stored[c - first];
@@ -1220,7 +1232,7 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
                        const std::size_t keep =
                          static_cast<std::size_t>(std::min<std::uint64_t>(chunk[0], rows - begin)) *
                          rowBytes / element;
-                       unsigned char* to = bytes + begin * rowBytes;
+                       unsigned char* to = bytes + (begin - firstRow) * rowBytes;
                        for (std::size_t b = 0; b < element; ++b)
                        {
                          const unsigned char* from = shuffled.data() + b * count;
@@ -1261,6 +1273,44 @@ bool ReadNumericDataset(Id dataset, Id nativeType, void* out, std::string& error
   if (H5Dread(dataset, nativeType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
   {
     error = WithCause("cannot read dataset");
+    return false;
+  }
+  return true;
+}
+
+bool ReadNumericRows(Id dataset, Id nativeType, std::uint64_t first, std::uint64_t count,
+  void* out, std::string& error, int threads)
+{
+  ErrorScope quiet;
+  if (count == 0)
+  {
+    return true;
+  }
+  const int parallel = ReadFilteredChunks(dataset, nativeType, out, threads, error, first, count);
+  if (parallel != 0)
+  {
+    H5Eclear2(H5E_DEFAULT);
+    return parallel > 0;
+  }
+  Handle fileSpace(H5Dget_space(dataset));
+  hsize_t dims[2] = { 0, 0 };
+  if (!fileSpace.Valid() || H5Sget_simple_extent_ndims(fileSpace.Get()) != 2 ||
+    H5Sget_simple_extent_dims(fileSpace.Get(), dims, nullptr) != 2 || first >= dims[0] ||
+    count > dims[0] - first)
+  {
+    error = "cannot read rows " + std::to_string(first) + " to " +
+      std::to_string(first + count) + ": not rows of a two-dimensional dataset";
+    return false;
+  }
+  const hsize_t start[2] = { first, 0 };
+  const hsize_t size[2] = { count, dims[1] };
+  Handle memorySpace(H5Screate_simple(2, size, nullptr));
+  if (!memorySpace.Valid() ||
+    H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start, nullptr, size, nullptr) < 0 ||
+    H5Dread(dataset, nativeType, memorySpace.Get(), fileSpace.Get(), H5P_DEFAULT, out) < 0)
+  {
+    error = WithCause("cannot read rows " + std::to_string(first) + " to " +
+      std::to_string(first + count));
     return false;
   }
   return true;

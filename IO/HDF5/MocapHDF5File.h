@@ -255,6 +255,13 @@ MOCAPVTKIOHDF5_EXPORT Handle OpenDataset(
 MOCAPVTKIOHDF5_EXPORT bool ReadNumericDataset(
   Id dataset, Id nativeType, void* out, std::string& error, int threads = 0);
 
+/// Read rows [first, first + count) of a two-dimensional numeric dataset into `out` (room for
+/// count * columns elements of `nativeType`), as ReadNumericDataset: when `first` is a
+/// multiple of the chunk rows, the writer's chunks are inflated on `threads` threads (0: all
+/// cores); otherwise HDF5 reads the rows.
+MOCAPVTKIOHDF5_EXPORT bool ReadNumericRows(Id dataset, Id nativeType, std::uint64_t first,
+  std::uint64_t count, void* out, std::string& error, int threads = 0);
+
 /// Read a whole string dataset (either encoding) into `values`, row-major.
 MOCAPVTKIOHDF5_EXPORT bool ReadStringDataset(
   Id dataset, const DatasetShape& shape, std::vector<std::string>& values, std::string& error);

@@ -117,41 +117,60 @@ struct Striding
   std::int64_t KeptRows() const { return this->KeptFrames() * this->RowsPerFrame; }
 };
 
-// Rows per block for a strided read: the dataset's chunk rows (so each chunk is inflated once),
-// at most the dataset's rows and about 64 MB of 8-byte values (a damaged file's chunk size is
-// not trusted), a whole number of frames.
-std::uint64_t BlockRows(h5::Id d, const h5::DatasetShape& shape, std::int64_t rowsPerFrame)
+// Rows per block for a strided read: `chunks` of the dataset's chunks (each chunk is inflated
+// once; several let the chunks of a block be inflated on several threads), at most the
+// dataset's rows and about 64 MB of 8-byte values (a damaged file's chunk size is not
+// trusted), a whole number of frames.
+std::uint64_t BlockRows(h5::Id d, const h5::DatasetShape& shape, std::int64_t rowsPerFrame,
+                        std::uint64_t chunks = 1)
 {
   std::uint64_t rows = 1 << 16;
   h5::Handle dcpl(H5Dget_create_plist(d));
   hsize_t chunk[2] = { 0, 0 };
   if (dcpl.Valid() && H5Pget_layout(dcpl.Get()) == H5D_CHUNKED &&
-    H5Pget_chunk(dcpl.Get(), 2, chunk) >= 1 && chunk[0] > 0)
+      H5Pget_chunk(dcpl.Get(), 2, chunk) >= 1 && chunk[0] > 0)
   {
     rows = chunk[0];
   }
   const std::uint64_t limit =
     (std::uint64_t(64) << 20) / 8 / std::max<std::uint64_t>(1, shape.Columns);
-  rows = std::min(
-    { rows, std::max<std::uint64_t>(1, shape.Rows), std::max<std::uint64_t>(1, limit) });
+  rows = std::min({ rows * std::max<std::uint64_t>(1, chunks),
+                    std::max<std::uint64_t>(1, shape.Rows), std::max<std::uint64_t>(1, limit) });
   const auto frame = static_cast<std::uint64_t>(std::max<std::int64_t>(1, rowsPerFrame));
   return std::max<std::uint64_t>(1, (rows + frame - 1) / frame) * frame;
 }
 
+// Chunks per block of a strided read on `threads` threads: many per thread when every chunk
+// holds a kept frame (all are inflated anyway; each block's read allocates its buffers
+// afresh), else one (blocks without one are skipped).
+std::uint64_t ChunksPerBlock(h5::Id d, const Striding& s, int threads)
+{
+  h5::Handle dcpl(H5Dget_create_plist(d));
+  hsize_t chunk[2] = { 0, 0 };
+  if (!dcpl.Valid() || H5Pget_layout(dcpl.Get()) != H5D_CHUNKED ||
+      H5Pget_chunk(dcpl.Get(), 2, chunk) < 1 || chunk[0] == 0 ||
+      static_cast<std::uint64_t>(s.Stride * s.RowsPerFrame) > chunk[0])
+  {
+    return 1;
+  }
+  return 32 * static_cast<std::uint64_t>(threads > 0 ? threads : mocap::DefaultThreads());
+}
+
 // The kept frames' rows of a numeric dataset (rows x columns) into `out`, as `nativeType`: a
-// block of whole chunks at a time (a block without a kept frame is not read), the kept rows
-// copied out. (One strided hyperslab selection was slower: HDF5 builds a span per frame.)
+// block of whole chunks at a time (a block without a kept frame is not read; the chunks of a
+// block inflated on `threads` threads), the kept rows copied out. (One strided hyperslab
+// selection was slower: HDF5 builds a span per frame.)
 bool ReadNumericStrided(h5::Id d, h5::Id nativeType, const h5::DatasetShape& shape,
-  const Striding& s, void* out, std::string& error)
+                        const Striding& s, void* out, int threads, std::string& error)
 {
   const std::uint64_t columns = shape.Columns;
   const std::uint64_t rowsPerFrame = static_cast<std::uint64_t>(s.RowsPerFrame);
   const std::uint64_t stride = static_cast<std::uint64_t>(s.Stride);
-  const std::uint64_t blockRows = BlockRows(d, shape, s.RowsPerFrame);
+  const std::uint64_t blockRows =
+    BlockRows(d, shape, s.RowsPerFrame, ChunksPerBlock(d, s, threads));
   const std::size_t rowBytes = H5Tget_size(nativeType) * columns;
   std::vector<unsigned char> block(static_cast<std::size_t>(blockRows) * rowBytes);
   auto* to = static_cast<unsigned char*>(out);
-  h5::Handle fileSpace(H5Dget_space(d));
   for (std::uint64_t row0 = 0; row0 < shape.Rows; row0 += blockRows)
   {
     const std::uint64_t rows = std::min(blockRows, shape.Rows - row0);
@@ -160,86 +179,85 @@ bool ReadNumericStrided(h5::Id d, h5::Id nativeType, const h5::DatasetShape& sha
     {
       continue; // no kept frame in this block
     }
-    const hsize_t start[2] = { row0, 0 };
-    const hsize_t count[2] = { rows, columns };
-    h5::Handle memorySpace(H5Screate_simple(2, count, nullptr));
-    if (!fileSpace.Valid() || !memorySpace.Valid() ||
-      H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
-      H5Dread(d, nativeType, memorySpace.Get(), fileSpace.Get(), H5P_DEFAULT, block.data()) < 0)
+    if (!h5::ReadNumericRows(d, nativeType, row0, rows, block.data(), error, threads))
     {
-      error = "cannot read rows " + std::to_string(row0) + " to " + std::to_string(row0 + rows) +
-        ": " + h5::ErrorScope::Message();
       return false;
     }
     for (std::uint64_t f = first; f * rowsPerFrame < row0 + rows; f += stride)
     {
       std::copy_n(block.data() + (f * rowsPerFrame - row0) * rowBytes, rowsPerFrame * rowBytes,
-        to + (f / stride) * rowsPerFrame * rowBytes);
+                  to + (f / stride) * rowsPerFrame * rowBytes);
     }
   }
   return true;
 }
 
 // Format 1.1's decimal encoding, kept frames only: the deltas run down all rows, so every row
-// is read, a block of rows at a time (the running sums carried into each block's first row),
-// and only the kept rows are stored.
-bool ReadDecimalStrided(h5::Id d, const h5::DatasetShape& shape, const Striding& s,
-  vtkDataArray* array, std::string& error)
+// is read, a block of whole chunks at a time (inflated on `threads` threads), as the file's
+// integers; the running sums are carried through every row and only the kept rows' values
+// are decoded (from their differences, with DecodeDecimal).
+template <typename T>
+bool ReadDecimalStridedT(h5::Id d, h5::Id nativeType, const h5::DatasetShape& shape,
+                         const Striding& s, const std::vector<std::int64_t>& exponents, double* out,
+                         int threads, std::string& error)
 {
-  std::vector<std::int64_t> exponents;
-  if (!h5::ReadInt64ListAttribute(d, h5::schema::DecimalExponents, exponents,
-        static_cast<std::size_t>(shape.Columns), error))
-  {
-    return false;
-  }
   const std::uint64_t columns = shape.Columns;
   const std::uint64_t rowsPerFrame = static_cast<std::uint64_t>(s.RowsPerFrame);
-  const std::uint64_t blockRows = BlockRows(d, shape, s.RowsPerFrame);
-  std::vector<std::int64_t> deltas(static_cast<std::size_t>(blockRows * columns));
-  std::vector<double> decoded(deltas.size());
+  const std::uint64_t stride = static_cast<std::uint64_t>(s.Stride);
+  const std::uint64_t blockRows =
+    BlockRows(d, shape, s.RowsPerFrame, ChunksPerBlock(d, s, threads));
+  std::vector<T> block(static_cast<std::size_t>(blockRows * columns));
+  // Unsigned sums: no overflow on damaged data (DecodeDecimal then rejects the value).
   std::vector<std::uint64_t> running(static_cast<std::size_t>(columns), 0);
-  auto* out = static_cast<double*>(array->GetVoidPointer(0));
-  h5::Handle fileSpace(H5Dget_space(d));
+  std::vector<std::uint64_t> previous(running);
+  // Not zero-filled: every kept row is written below.
+  std::unique_ptr<std::int64_t[]> kept(
+    new std::int64_t[static_cast<std::size_t>(s.KeptRows() * columns)]);
   for (std::uint64_t row0 = 0; row0 < shape.Rows; row0 += blockRows)
   {
     const std::uint64_t rows = std::min(blockRows, shape.Rows - row0);
-    const hsize_t start[2] = { row0, 0 };
-    const hsize_t count[2] = { rows, columns };
-    h5::Handle memorySpace(H5Screate_simple(2, count, nullptr));
-    if (!fileSpace.Valid() || !memorySpace.Valid() ||
-      H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
-      H5Dread(d, H5T_NATIVE_INT64, memorySpace.Get(), fileSpace.Get(), H5P_DEFAULT,
-        deltas.data()) < 0)
+    if (!h5::ReadNumericRows(d, nativeType, row0, rows, block.data(), error, threads))
     {
-      error = "cannot read rows " + std::to_string(row0) + " to " + std::to_string(row0 + rows) +
-        ": " + h5::ErrorScope::Message();
       return false;
     }
-    // Unsigned sums: no overflow on damaged data (DecodeDecimal then rejects the value).
-    for (std::uint64_t c = 0; c < columns; ++c)
+    for (std::uint64_t r = 0; r < rows; ++r)
     {
-      deltas[c] = static_cast<std::int64_t>(running[c] + static_cast<std::uint64_t>(deltas[c]));
-      std::uint64_t sum = 0;
-      for (std::uint64_t r = 0; r < rows; ++r)
+      const T* from = block.data() + r * columns;
+      for (std::uint64_t c = 0; c < columns; ++c)
       {
-        sum += static_cast<std::uint64_t>(deltas[r * columns + c]);
+        running[c] += static_cast<std::uint64_t>(static_cast<std::int64_t>(from[c]));
       }
-      running[c] = sum;
-    }
-    if (!h5::DecodeDecimal(deltas.data(), rows, columns, exponents, decoded.data(), 1, error))
-    {
-      return false;
-    }
-    const std::uint64_t frame0 = row0 / rowsPerFrame;
-    const std::uint64_t stride = static_cast<std::uint64_t>(s.Stride);
-    for (std::uint64_t f = (frame0 + stride - 1) / stride * stride;
-         f * rowsPerFrame < row0 + rows; f += stride)
-    {
-      std::copy_n(decoded.data() + (f * rowsPerFrame - row0) * columns, rowsPerFrame * columns,
-        out + (f / stride) * rowsPerFrame * columns);
+      const std::uint64_t row = row0 + r, frame = row / rowsPerFrame;
+      if (frame % stride == 0)
+      {
+        std::int64_t* to =
+          kept.get() + ((frame / stride) * rowsPerFrame + row % rowsPerFrame) * columns;
+        for (std::uint64_t c = 0; c < columns; ++c)
+        {
+          to[c] = static_cast<std::int64_t>(running[c] - previous[c]);
+          previous[c] = running[c];
+        }
+      }
     }
   }
-  return true;
+  return h5::DecodeDecimal(kept.get(), static_cast<std::uint64_t>(s.KeptRows()), columns,
+                           exponents, out, threads, error);
+}
+
+bool ReadDecimalStrided(h5::Id d, const h5::DatasetShape& shape, const Striding& s,
+                        vtkDataArray* array, int threads, std::string& error)
+{
+  std::vector<std::int64_t> exponents;
+  if (!h5::ReadInt64ListAttribute(d, h5::schema::DecimalExponents, exponents,
+                                  static_cast<std::size_t>(shape.Columns), error))
+  {
+    return false;
+  }
+  auto* out = static_cast<double*>(array->GetVoidPointer(0));
+  return shape.TypeSize == 4 ? ReadDecimalStridedT<std::int32_t>(d, H5T_NATIVE_INT32, shape, s,
+                                                                 exponents, out, threads, error)
+                             : ReadDecimalStridedT<std::int64_t>(d, H5T_NATIVE_INT64, shape, s,
+                                                                 exponents, out, threads, error);
 }
 
 // The kept frames of any array read whole (strings, bits, a one-column layout).
@@ -374,7 +392,7 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
       return fail("not enough memory for " + std::to_string(values) + " values");
     }
     if (values > 0 &&
-      !(strided.Active() ? ReadDecimalStrided(d, shape, strided, array, why)
+      !(strided.Active() ? ReadDecimalStrided(d, shape, strided, array, threads, why)
                          : ReadDecimal(d, shape, array, threads, why)))
     {
       return fail(why);
@@ -479,7 +497,8 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
         return fail("has unsupported vtk_data_type " + std::to_string(type));
       }
       if (values > 0 &&
-        !(rows ? ReadNumericStrided(d, nativeType, shape, strided, array->GetVoidPointer(0), why)
+        !(rows ? ReadNumericStrided(
+                   d, nativeType, shape, strided, array->GetVoidPointer(0), threads, why)
                : h5::ReadNumericDataset(d, nativeType, array->GetVoidPointer(0), why, threads)))
       {
         return fail(why);

@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -554,4 +555,76 @@ TEST(MocapHDF5Reader, FrameStrideKeepsEveryKthFrame)
   reader->Update();
   EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(reader->GetOutput()), 8);
   EXPECT_DOUBLE_EQ(vtkMocapTake::GetFrameRate(reader->GetOutput()), 30.0);
+}
+
+// FrameStride on a take large enough (points decimal-encoded, 17.8 MB of integers; orientations
+// 23.7 MB) that the strided read inflates the writer's chunks itself, a block of 64 small
+// chunks at a time on two threads (the last block partial), or one chunk at a time, skipping
+// those without a kept frame, at long strides: every k-th frame, bit for bit, as from the
+// whole read. A damaged chunk is still reported as such.
+TEST(MocapHDF5Reader, FrameStrideOfALargeTakeInflatesItsChunksInBlocks)
+{
+  auto take = MakeTake(20011, 37, false, true, 9);
+  vtkDataArray* points = take->GetPoints()->GetData();
+  for (vtkIdType i = 0; i < points->GetNumberOfValues(); ++i)
+  {
+    // Short decimals, as from a text file: the writer stores them as integer deltas.
+    // (The missing samples' NaN payloads cannot be: 0 here, Valid still says missing.)
+    const double v = points->GetComponent(i / 3, i % 3);
+    points->SetComponent(i / 3, i % 3, std::isfinite(v) ? std::round(v * 1e3) / 1e3 : 0.0);
+  }
+  const std::string path = TemporaryFile("stride_large.h5");
+  vtkNew<vtkMocapHDF5Writer> writer;
+  writer->SetInputData(take);
+  writer->SetFileName(path.c_str());
+  writer->SetChunkFrames(64);
+  ASSERT_EQ(writer->Write(), 1);
+  {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    hid_t dataset = H5Dopen2(file, "/takes/take/points", H5P_DEFAULT);
+    ASSERT_GE(dataset, 0);
+    EXPECT_GT(H5Aexists(dataset, mocap::hdf5::schema::Encoding), 0) << "points not decimal";
+    hid_t type = H5Dget_type(dataset);
+    EXPECT_EQ(H5Tget_size(type), 8u); // 20011 x 37 x 3 int64 deltas: 17.8 MB, past the 8 MiB
+    H5Tclose(type);
+    H5Dclose(dataset);
+    H5Fclose(file);
+  }
+  for (int stride : { 7, 100 })
+  {
+    ExpectStridedRead(path, stride);
+  }
+  // Flip a byte in the middle of chunk 40 of the points: the strided read says which chunk.
+  haddr_t address = HADDR_UNDEF;
+  hsize_t size = 0;
+  {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t dataset = H5Dopen2(file, "/takes/take/points", H5P_DEFAULT);
+    hid_t space = H5Dget_space(dataset);
+    hsize_t offset[2];
+    unsigned mask = 0;
+    ASSERT_GE(H5Dget_chunk_info(dataset, space, 40, offset, &mask, &address, &size), 0);
+    H5Sclose(space);
+    H5Dclose(dataset);
+    H5Fclose(file);
+  }
+  ASSERT_GT(size, 100u);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(address + size / 2));
+    char c = 0;
+    f.read(&c, 1);
+    c = static_cast<char>(c ^ 0x5a);
+    f.seekp(static_cast<std::streamoff>(address + size / 2));
+    f.write(&c, 1);
+  }
+  ExpectVTKMessages expect;
+  vtkNew<vtkMocapHDF5Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetFrameStride(7);
+  reader->Update();
+  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(expect.Text().find("chunk 40 fails its checksum"), std::string::npos) << expect.Text();
 }
