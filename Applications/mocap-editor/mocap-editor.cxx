@@ -24,7 +24,6 @@
 #include "vtkContextScene.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
-#include "vtkImageMapper.h"
 #include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
@@ -41,6 +40,10 @@
 #include "vtkTable.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkTexture.h"
+#include "vtkTexturedActor2D.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
 #include "vtkTimerLog.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkCellArray.h"
@@ -230,9 +233,13 @@ struct Editor
   vtkNew<vtkSliderWidget> Slider;
   // The strip chart is drawn once per take into StripImage (a vtkContextActor repaints every
   // item, text included, on every render); only the cursor and the selection move on scrub.
+  // The image is a texture on a quad, uploaded once per take (vtkImageMapper would convert
+  // and upload the whole image on every render: a fifth of a scrub step under llvmpipe).
   vtkNew<vtkImageData> StripImage;
-  vtkNew<vtkImageMapper> StripMapper;
-  vtkNew<vtkActor2D> StripActor;
+  vtkNew<vtkTexture> StripTexture;
+  vtkNew<vtkPolyData> StripQuad;
+  vtkNew<vtkPolyDataMapper2D> StripMapper;
+  vtkNew<vtkTexturedActor2D> StripActor;
   vtkNew<vtkPolyData> CursorLine, SelectionBox;
   vtkNew<vtkActor2D> CursorActor, SelectionActor;
   bool StripStale = true;
@@ -398,7 +405,15 @@ struct Editor
     int extent[6];
     this->StripImage->GetExtent(extent);
     this->StripImage->SetExtent(0, extent[1] - extent[0], 0, extent[3] - extent[2], 0, 0);
-    this->StripMapper->Modified();
+    // The quad covers the image's pixels one to one (nearest texels: the picture unchanged).
+    const double w = extent[1] - extent[0] + 1, h = extent[3] - extent[2] + 1;
+    vtkPoints* corners = this->StripQuad->GetPoints();
+    corners->SetPoint(0, 0.0, 0.0, 0.0);
+    corners->SetPoint(1, w, 0.0, 0.0);
+    corners->SetPoint(2, w, h, 0.0);
+    corners->SetPoint(3, 0.0, h, 0.0);
+    corners->Modified();
+    this->StripTexture->Modified();
     this->ChartActor->SetVisibility(false);
     this->Scene3D->DrawOn();
     this->SliderRep->SetVisibility(true);
@@ -767,6 +782,10 @@ void Build(Editor& e)
   e.Window->AddRenderer(e.Overlay);
   e.Window->AddRenderer(e.Scene3D);
   e.View->AddToRenderer(e.Scene3D);
+  // Scrubbing redraws the body on every step: spheres and tubes of fewer facets (a joint is
+  // about a dozen pixels wide here) draw a scrub step 2 ms faster with llvmpipe.
+  e.View->SetSphereResolution(12);
+  e.View->SetTubeSides(8);
 
   e.Strip->SetTargetWidth(static_cast<int>(e.StripX1() - e.StripX0()));
   e.Strip->SetTitle("motion index (drag to select)");
@@ -775,10 +794,31 @@ void Build(Editor& e)
     static_cast<float>(e.StripX1() - e.StripX0()), static_cast<float>(e.StripY1() - e.StripY0()));
   e.ChartActor->GetScene()->AddItem(e.Strip);
   e.ChartActor->SetVisibility(false);
-  e.StripMapper->SetInputData(e.StripImage);
-  e.StripMapper->SetColorWindow(255.0);
-  e.StripMapper->SetColorLevel(127.5);
+  {
+    vtkNew<vtkPoints> corners;
+    corners->SetNumberOfPoints(4);
+    vtkNew<vtkFloatArray> uv;
+    uv->SetName("TCoords");
+    uv->SetNumberOfComponents(2);
+    const float texel[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    for (vtkIdType i = 0; i < 4; ++i)
+    {
+      corners->SetPoint(i, 0.0, 0.0, 0.0);
+      uv->InsertNextTypedTuple(texel[i]);
+    }
+    vtkNew<vtkCellArray> quad;
+    const vtkIdType ids[4] = { 0, 1, 2, 3 };
+    quad->InsertNextCell(4, ids);
+    e.StripQuad->SetPoints(corners);
+    e.StripQuad->SetPolys(quad);
+    e.StripQuad->GetPointData()->SetTCoords(uv);
+  }
+  e.StripTexture->SetInputData(e.StripImage);
+  e.StripTexture->InterpolateOff();
+  e.StripTexture->RepeatOff();
+  e.StripMapper->SetInputData(e.StripQuad);
   e.StripActor->SetMapper(e.StripMapper);
+  e.StripActor->SetTexture(e.StripTexture);
   e.StripActor->SetPosition(0.0, 0.0);
   e.StripActor->SetLayerNumber(0);
   e.StripActor->SetVisibility(false);
@@ -1195,6 +1235,7 @@ int main(int argc, char** argv)
       {
         // What a drag along the slider does: a new time, the skeleton, the cursor, a render.
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = CPUSeconds();
         double drawing = 0.0;
         for (int i = 0; i < scrub; ++i)
         {
@@ -1205,8 +1246,10 @@ int main(int argc, char** argv)
           drawing += SecondsSince(t1);
         }
         const double seconds = SecondsSince(t0);
-        std::printf("scrubbed %d times in %.3f s: %.1f frames per second (render %.1f %%)\n",
-          scrub, seconds, scrub / seconds, 100.0 * drawing / seconds);
+        std::printf("scrubbed %d times in %.3f s: %.1f frames per second (render %.1f %%; "
+                    "cpu %.2f ms a step)\n",
+          scrub, seconds, scrub / seconds, 100.0 * drawing / seconds,
+          1000.0 * (CPUSeconds() - c0) / scrub);
       }
       return;
     }

@@ -335,6 +335,9 @@ void vtkMocapSkeletonView::Update()
   in.Bones->SetLines(lines);
   in.Bones->GetCellData()->AddArray(boneColour);
   in.Tubes->SetRadius(boneRadius);
+  in.Tubes->SetNumberOfSides(this->TubeSides);
+  in.Sphere->SetThetaResolution(this->SphereResolution);
+  in.Sphere->SetPhiResolution(std::max(3, (3 * this->SphereResolution + 2) / 4));
 
   Eigen::Vector3d facing;
   if (mocap::scene::FacingDirection(xyz.data(), side.data(), valid.data(),
@@ -551,4 +554,6 @@ void vtkMocapSkeletonView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Opacity: " << this->Opacity << "\n";
   os << indent << "Ghost: " << this->Ghost << "\n";
   os << indent << "GroundVisibility: " << this->GroundVisibility << "\n";
+  os << indent << "SphereResolution: " << this->SphereResolution << "\n";
+  os << indent << "TubeSides: " << this->TubeSides << "\n";
 }

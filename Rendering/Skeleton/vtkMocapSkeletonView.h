@@ -21,6 +21,9 @@
  * - Ghost (default false): draw everything in GhostColour (light grey) instead of sides.
  * - GroundVisibility (default true): a grid on the floor (the lowest point of the take along
  *   the up axis, from FitToTake; else of the skeleton), its lines at a round step.
+ * - SphereResolution (default 16): segments around a joint's sphere (and 3/4 as many from pole
+ *   to pole); TubeSides (default 12): sides of a bone's tube. Fewer draw faster with software
+ *   OpenGL (the editor scrubs with 10 and 8; a joint is then about a dozen pixels wide).
  */
 #ifndef vtkMocapSkeletonView_h
 #define vtkMocapSkeletonView_h
@@ -68,6 +71,10 @@ public:
   vtkGetMacro(Ghost, bool);
   vtkSetMacro(GroundVisibility, bool);
   vtkGetMacro(GroundVisibility, bool);
+  vtkSetClampMacro(SphereResolution, int, 4, 64);
+  vtkGetMacro(SphereResolution, int);
+  vtkSetClampMacro(TubeSides, int, 3, 64);
+  vtkGetMacro(TubeSides, int);
   vtkSetVector3Macro(LeftColour, double);
   vtkGetVector3Macro(LeftColour, double);
   vtkSetVector3Macro(RightColour, double);
@@ -104,6 +111,8 @@ protected:
   double Opacity = 1.0;
   bool Ghost = false;
   bool GroundVisibility = true;
+  int SphereResolution = 16;
+  int TubeSides = 12;
   double LeftColour[3] = { 0.90, 0.38, 0.0 };
   double RightColour[3] = { 0.0, 0.45, 0.74 };
   double CentreColour[3] = { 0.45, 0.45, 0.45 };
