@@ -102,6 +102,9 @@ struct Loader
   // After the preview the thread waits until main has drawn it (the whole read would slow
   // that down) and, with --play-loading, replayed the events.
   std::atomic<bool> Hold{ true };
+  // Set when main ends before releasing Hold (e.g. no display): the thread stops after the
+  // preview instead of reading the whole take.
+  std::atomic<bool> Cancel{ false };
   vtkSmartPointer<vtkPolyData> Preview;
   int PreviewStride = 1;
   vtkIdType TakeFrames = 0;
@@ -111,7 +114,12 @@ struct Loader
   std::thread Worker;
 
   Loader() = default;
-  ~Loader() { this->Join(); }
+  ~Loader()
+  {
+    this->Cancel = true;
+    this->Hold = false;
+    this->Join();
+  }
   Loader(const Loader&) = delete;
   Loader& operator=(const Loader&) = delete;
   void Start() { this->Worker = std::thread([this] { this->Run(); }); }
@@ -186,6 +194,11 @@ private:
     while (this->Hold.load())
     {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (this->Cancel.load())
+    {
+      this->Stage.store(2);
+      return;
     }
     vtkNew<Progressed> progress;
     progress->Value = &this->Progress;
@@ -1117,6 +1130,14 @@ int main(int argc, char** argv)
     {
       throw mocap::app::InputError(mocap::app::LastVTKError());
     }
+    // The take, on a thread of its own (Loader), a long .h5 take's preview first: started
+    // now, so that the preview is read while the display and the window are made (the whole
+    // read waits until the window is up: Loader::Hold).
+    e.Load.Path = e.Input;
+    e.Load.Options = options;
+    e.Load.PreviewFrames = previewFrames;
+    e.EventsWhileReading = !playLoadingText.empty();
+    e.Load.Start();
     // Headless replays and timing runs may start a private X server; a session needs one.
     const bool batch = !play.empty() || quit;
     const std::string display = mocap::app::EnsureDisplay(batch, e.Width, e.Height);
@@ -1153,13 +1174,6 @@ int main(int argc, char** argv)
     e.Window->Render();
     const double shownSeconds = SecondsSince(opened);
     const double shownCPU = CPUSeconds();
-    // The window is up: now the take, on a thread of its own (Loader), a long .h5 take's
-    // preview first.
-    e.Load.Path = e.Input;
-    e.Load.Options = options;
-    e.Load.PreviewFrames = previewFrames;
-    e.EventsWhileReading = !playLoadingText.empty();
-    e.Load.Start();
     double previewSeconds = -1.0, previewCPU = -1.0;
     if (batch)
     {

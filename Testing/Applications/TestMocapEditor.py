@@ -165,6 +165,35 @@ class MocapEditor(unittest.TestCase):
             self.assertNotEqual(hashlib.sha256(f1.read()).hexdigest(),
                                 hashlib.sha256(f2.read()).hexdigest())
 
+    def test_the_strip_image_and_the_cursor_are_drawn(self):
+        # The strip is drawn once into an image shown as a texture, the cursor over it as a
+        # line: after a click at 10 s the screenshot has the index's colours across the plot
+        # area and the cursor's dark red (170, 0, 0) at x_of(10) over the strip's height, and
+        # nowhere else in the strip (pixel rows counted from the bottom, as in VTK).
+        from vtkmodules.vtkIOImage import vtkPNGReader
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        shot = os.path.join(self.dir, "cursor.png")
+        click = [f"LeftButtonPressEvent {x_of(10.0)} {Y} 0 0 0 0 0",
+                 f"LeftButtonReleaseEvent {x_of(10.0)} {Y} 0 0 0 0 0"]
+        r = self.run_editor(click, "--screenshot", shot)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        reader = vtkPNGReader()
+        reader.SetFileName(shot)
+        reader.Update()
+        image = reader.GetOutput()
+        self.assertEqual(image.GetDimensions()[:2], (W, H))
+        rgb = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(H, W, -1)[:, :, :3]
+        top, bottom = int(0.35 * H) - 3, int(0.13 * H) + 3
+        strip = rgb[bottom:top, 112:W - 172].astype(int)
+        white = (strip.min(axis=2) > 245).mean()
+        self.assertLess(white, 0.02, "the strip image is missing")
+        cursor = ((abs(strip[:, :, 0] - 170) <= 4) & (strip[:, :, 1] <= 4) &
+                  (strip[:, :, 2] <= 4))
+        columns = sorted(set(int(c) + 112 for c in cursor.nonzero()[1]))
+        self.assertTrue(columns, "no cursor")
+        self.assertLessEqual(max(abs(c - x_of(10.0)) for c in columns), 2, columns)
+        self.assertGreater(cursor[:, x_of(10.0) - 112].mean(), 0.9)
+
     def run_loading(self, take, loading, events, *extra):
         """--play-loading: `loading` replayed while the take is still being read (the reading
         thread waits for it after the preview), then `events` once it is there."""
