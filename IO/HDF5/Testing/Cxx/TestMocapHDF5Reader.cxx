@@ -557,14 +557,14 @@ TEST(MocapHDF5Reader, FrameStrideKeepsEveryKthFrame)
   EXPECT_DOUBLE_EQ(vtkMocapTake::GetFrameRate(reader->GetOutput()), 30.0);
 }
 
-// FrameStride on a take large enough (points decimal-encoded, 17.8 MB of integers; orientations
-// 23.7 MB) that the strided read inflates the writer's chunks itself, a block of 64 small
+// FrameStride on a take large enough (points decimal-encoded, 10.7 MB of integers; orientations
+// 14.2 MB) that the strided read inflates the writer's chunks itself, a block of 64 small
 // chunks at a time on two threads (the last block partial), or one chunk at a time, skipping
 // those without a kept frame, at long strides: every k-th frame, bit for bit, as from the
 // whole read. A damaged chunk is still reported as such.
 TEST(MocapHDF5Reader, FrameStrideOfALargeTakeInflatesItsChunksInBlocks)
 {
-  auto take = MakeTake(20011, 37, false, true, 9);
+  auto take = MakeTake(12011, 37, false, true, 9);
   vtkDataArray* points = take->GetPoints()->GetData();
   for (vtkIdType i = 0; i < points->GetNumberOfValues(); ++i)
   {
@@ -586,7 +586,7 @@ TEST(MocapHDF5Reader, FrameStrideOfALargeTakeInflatesItsChunksInBlocks)
     ASSERT_GE(dataset, 0);
     EXPECT_GT(H5Aexists(dataset, mocap::hdf5::schema::Encoding), 0) << "points not decimal";
     hid_t type = H5Dget_type(dataset);
-    EXPECT_EQ(H5Tget_size(type), 8u); // 20011 x 37 x 3 int64 deltas: 17.8 MB, past the 8 MiB
+    EXPECT_EQ(H5Tget_size(type), 8u); // 12011 x 37 x 3 int64 deltas: 10.7 MB, past the 8 MiB
     H5Tclose(type);
     H5Dclose(dataset);
     H5Fclose(file);
