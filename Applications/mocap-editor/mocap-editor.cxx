@@ -1130,14 +1130,6 @@ int main(int argc, char** argv)
     {
       throw mocap::app::InputError(mocap::app::LastVTKError());
     }
-    // The take, on a thread of its own (Loader), a long .h5 take's preview first: started
-    // now, so that the preview is read while the display and the window are made (the whole
-    // read waits until the window is up: Loader::Hold).
-    e.Load.Path = e.Input;
-    e.Load.Options = options;
-    e.Load.PreviewFrames = previewFrames;
-    e.EventsWhileReading = !playLoadingText.empty();
-    e.Load.Start();
     // Headless replays and timing runs may start a private X server; a session needs one.
     const bool batch = !play.empty() || quit;
     const std::string display = mocap::app::EnsureDisplay(batch, e.Width, e.Height);
@@ -1148,6 +1140,14 @@ int main(int argc, char** argv)
     e.Window->SetOffScreenRendering(batch ? 1 : 0);
     const OpenDisplay connection(e.Window, batch != 0);
     const double displaySeconds = SecondsSince(opened);
+    // The take, on a thread of its own (Loader), a long .h5 take's preview first: started
+    // once the display is there, so that the preview is read while the window is made (the
+    // whole read waits until the window is up: Loader::Hold).
+    e.Load.Path = e.Input;
+    e.Load.Options = options;
+    e.Load.PreviewFrames = previewFrames;
+    e.EventsWhileReading = !playLoadingText.empty();
+    e.Load.Start();
     Build(e);
     e.Say("reading " + e.Input + " ...");
     e.Window->Render(); // the window is up (and its display open) before the interactor
