@@ -521,5 +521,41 @@ bool WritePlainHDF5(const std::string& file)
   H5Sclose(space);
   return H5Fclose(f) >= 0 && ok;
 }
+bool FlipByteInChunk(const std::string& file, const std::string& path, unsigned chunk)
+{
+  haddr_t address = HADDR_UNDEF;
+  hsize_t size = 0;
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0)
+    {
+      return false;
+    }
+    const hid_t dataset = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+    herr_t found = -1;
+    if (dataset >= 0)
+    {
+      hsize_t offset[2];
+      unsigned mask = 0;
+      const hid_t space = H5Dget_space(dataset);
+      found = H5Dget_chunk_info(dataset, space, chunk, offset, &mask, &address, &size);
+      H5Sclose(space);
+      H5Dclose(dataset);
+    }
+    H5Fclose(f);
+    if (found < 0 || size <= 100)
+    {
+      return false;
+    }
+  }
+  std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekg(static_cast<std::streamoff>(address + size / 2));
+  char c = 0;
+  f.read(&c, 1);
+  c = static_cast<char>(c ^ 0x5a);
+  f.seekp(static_cast<std::streamoff>(address + size / 2));
+  f.write(&c, 1);
+  return static_cast<bool>(f);
+}
 } // namespace testing
 } // namespace mocap

@@ -65,6 +65,9 @@ bool ReplaceWithDataset(const std::string& file, const std::string& path, std::u
   std::uint64_t columns);
 /// Write a plain HDF5 file with one dataset and no MocapVTK attributes.
 bool WritePlainHDF5(const std::string& file);
+/// Flip one byte (xor 0x5a) in the middle of stored chunk `chunk` of dataset `path` (a
+/// chunk of more than 100 bytes): its Fletcher-32 then fails. False when there is none.
+bool FlipByteInChunk(const std::string& file, const std::string& path, unsigned chunk);
 ///@}
 } // namespace testing
 } // namespace mocap

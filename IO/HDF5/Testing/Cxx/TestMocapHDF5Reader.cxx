@@ -596,29 +596,7 @@ TEST(MocapHDF5Reader, FrameStrideOfALargeTakeInflatesItsChunksInBlocks)
     ExpectStridedRead(path, stride);
   }
   // Flip a byte in the middle of chunk 40 of the points: the strided read says which chunk.
-  haddr_t address = HADDR_UNDEF;
-  hsize_t size = 0;
-  {
-    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    hid_t dataset = H5Dopen2(file, "/takes/take/points", H5P_DEFAULT);
-    hid_t space = H5Dget_space(dataset);
-    hsize_t offset[2];
-    unsigned mask = 0;
-    ASSERT_GE(H5Dget_chunk_info(dataset, space, 40, offset, &mask, &address, &size), 0);
-    H5Sclose(space);
-    H5Dclose(dataset);
-    H5Fclose(file);
-  }
-  ASSERT_GT(size, 100u);
-  {
-    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(static_cast<std::streamoff>(address + size / 2));
-    char c = 0;
-    f.read(&c, 1);
-    c = static_cast<char>(c ^ 0x5a);
-    f.seekp(static_cast<std::streamoff>(address + size / 2));
-    f.write(&c, 1);
-  }
+  ASSERT_TRUE(FlipByteInChunk(path, "/takes/take/points", 40));
   ExpectVTKMessages expect;
   vtkNew<vtkMocapHDF5Reader> reader;
   reader->SetFileName(path.c_str());

@@ -163,33 +163,9 @@ TEST(MocapHDF5Writer, ADamagedChunkOfALargeDatasetIsAnError)
   auto take = MakeTake(30011, 37, false, false, 8);
   const std::string path = TemporaryFile("damaged-large.h5");
   ASSERT_TRUE(Write(take, path));
-  // Find chunk 3 of the orientations in the file and flip one byte in its middle.
-  haddr_t address = HADDR_UNDEF;
-  hsize_t size = 0;
-  {
-    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    ASSERT_GE(file, 0);
-    hid_t dataset = H5Dopen2(file, "/takes/take/point_data/Orientation", H5P_DEFAULT);
-    ASSERT_GE(dataset, 0) << "the schema's path of the Orientation dataset";
-    hsize_t offset[2];
-    unsigned mask = 0;
-    hid_t space = H5Dget_space(dataset);
-    const herr_t found = H5Dget_chunk_info(dataset, space, 3, offset, &mask, &address, &size);
-    H5Sclose(space);
-    H5Dclose(dataset);
-    ASSERT_GE(found, 0);
-    H5Fclose(file);
-  }
-  ASSERT_GT(size, 100u);
-  {
-    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(static_cast<std::streamoff>(address + size / 2));
-    char c = 0;
-    f.read(&c, 1);
-    c = static_cast<char>(c ^ 0x5a);
-    f.seekp(static_cast<std::streamoff>(address + size / 2));
-    f.write(&c, 1);
-  }
+  // Chunk 3 of the orientations, one byte flipped in its middle.
+  ASSERT_TRUE(FlipByteInChunk(path, "/takes/take/point_data/Orientation", 3))
+    << "the schema's path of the Orientation dataset";
   ExpectVTKMessages expect;
   auto reader = Read(path);
   EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
