@@ -194,11 +194,18 @@ class Damage(unittest.TestCase):
         os.mkdir(folder)
         for i in range(30):
             cut_bvh(SAMPLE, i, 2000, os.path.join(folder, "t%02d.bvh" % i))
+        # Killed as soon as its first take file appears: the add is under way (its workers
+        # writing take files), long before its commit. A fixed delay could outlast the add.
+        takes = os.path.join(self.db, "takes")
+        known = set(os.listdir(takes))
         p = subprocess.Popen([DB, "add", self.db, folder], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE)
-        time.sleep(2.0)
+        deadline = time.time() + 120
+        while p.poll() is None and time.time() < deadline and set(os.listdir(takes)) <= known:
+            time.sleep(0.005)
         p.send_signal(signal.SIGKILL)
-        p.wait()
+        p.communicate()
+        self.assertEqual(p.returncode, -signal.SIGKILL, "the add ended before it was killed")
         self.assertEqual(run("list", self.db, "--json").stdout, before)
         self.assertEqual(run("check", self.db).returncode, 0)
         # and the next add completes
