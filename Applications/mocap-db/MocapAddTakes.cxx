@@ -1,6 +1,7 @@
 #include "MocapAddTakes.h"
 
 #include "MocapApplication.h"
+#include "MocapAtomicFile.h"
 #include "MocapBatchPlan.h"
 
 #include "vtkPolyData.h"
@@ -131,25 +132,6 @@ bool Decode(const std::string& body, std::size_t units, std::size_t& index, AddR
   }
 }
 
-bool WriteAll(int fd, const std::string& bytes)
-{
-  std::size_t done = 0;
-  while (done < bytes.size())
-  {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (n <= 0)
-    {
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 struct Worker
 {
   pid_t Pid = -1;
@@ -234,7 +216,9 @@ void PrepareTakes(const db::Database& db, const std::vector<AddUnit>& units,
       }
       for (std::size_t i : w.Units)
       {
-        if (!WriteAll(fds[1], Encode(i, PrepareOne(db, units[i], options, hashes))))
+        const std::string message = Encode(i, PrepareOne(db, units[i], options, hashes));
+        std::string error;
+        if (!WriteAll(fds[1], message.data(), message.size(), error))
         {
           ::_exit(1);
         }

@@ -400,10 +400,15 @@ bool AtomicFile::Write(const void* data, std::size_t size, std::string& error)
     error = "the file is not open for writing";
     return false;
   }
+  return WriteAll(this->Fd, data, size, error);
+}
+
+bool WriteAll(int fd, const void* data, std::size_t size, std::string& error)
+{
   const char* bytes = static_cast<const char*>(data);
   while (size > 0)
   {
-    const ssize_t n = ::write(this->Fd, bytes, size);
+    const ssize_t n = ::write(fd, bytes, size);
     if (n < 0)
     {
       if (errno == EINTR)

@@ -142,6 +142,14 @@ MOCAPVTKCOMMONCORE_EXPORT bool WriteAtomically(const std::string& target,
   const std::function<bool(const std::string& temporaryPath, std::string& error)>& write,
   std::string& error, AtomicFile::Locking locking = AtomicFile::NoLock);
 
+/**
+ * Write all `size` bytes of `data` to the descriptor `fd` (a file or a pipe), retrying short
+ * and interrupted writes; false and `error` (the system's reason, e.g. "writing failed: No
+ * space left on device") when the system refuses.
+ */
+MOCAPVTKCOMMONCORE_EXPORT bool WriteAll(
+  int fd, const void* data, std::size_t size, std::string& error);
+
 /// Whether `fileName` (no folder) is the name of one of AtomicFile's temporaries or locks.
 MOCAPVTKCOMMONCORE_EXPORT bool IsAtomicFileLitter(const std::string& fileName);
 } // namespace mocap

@@ -299,22 +299,12 @@ bool WriteSeriesFile(const std::string& path, const std::vector<float>& series,
   std::string bytes(SeriesMagic, 8);
   bytes.append(reinterpret_cast<const char*>(header), sizeof(header));
   bytes.append(reinterpret_cast<const char*>(series.data()), series.size() * sizeof(float));
-  std::size_t done = 0;
-  while (done < bytes.size())
+  if (!WriteAll(fd, bytes.data(), bytes.size(), error))
   {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (n <= 0)
-    {
-      error = path + ": cannot write (" + std::strerror(errno) + ")";
-      ::close(fd);
-      ::unlink(path.c_str());
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
+    error = path + ": " + error;
+    ::close(fd);
+    ::unlink(path.c_str());
+    return false;
   }
   if (::close(fd) != 0)
   {
