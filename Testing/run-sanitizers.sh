@@ -45,7 +45,8 @@ else
 fi
 start=$(date +%s)
 status=0
-xvfb-run -a "${preload[@]}" ctest --test-dir build-debug -L '^(unit|data)$' \
+# -noreset: as in run-tests.sh (a reset server refuses the connections of tests starting then).
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${preload[@]}" ctest --test-dir build-debug -L '^(unit|data)$' \
   --output-on-failure -j"$(nproc)" "$@" || status=$?
 echo "== sanitizer tests: $(($(date +%s) - start)) s, exit $status"
 exit "$status"

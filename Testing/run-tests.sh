@@ -23,4 +23,8 @@ else
   echo "== no ParaView chroot: the ParaView plugin tests will be skipped"
 fi
 # == end of the ParaView block ==
-exec xvfb-run -a ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
+# -noreset: xvfb-run's server otherwise resets whenever its last client disconnects and refuses
+# connections meanwhile, so a test that opened the display just then (tests run in parallel)
+# got no display, and VTK's X interactor crashed on it (seen once, in the sanitizer run).
+exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir build --output-on-failure \
+  -j"$(nproc)" "$@"
