@@ -1,9 +1,6 @@
 #include "MocapBVHKinematics.h"
 
 #include "MocapParallel.h"
-#include "MocapQuaternion.h"
-
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -17,103 +14,239 @@ namespace bvh
 {
 namespace
 {
-// Rotations are composed as quaternions: a product costs 16 multiplications against 27 for
-// 3x3 matrices, and the stored orientation needs no matrix-to-quaternion conversion.
-Eigen::Quaterniond AboutAxis(int axis, double degrees)
+// Frames are computed a block at a time, each arithmetic step for every frame of the block in
+// one loop, so that the compiler runs it on vector registers (the joint-by-joint recursion runs
+// across joints, never across frames). A frame's numbers are still those of the one-frame
+// quaternion arithmetic this kernel has always had: every operation below is the one Eigen
+// 3.4's Quaterniond code performs (its SSE2 product, `_transformVector`, `normalized`), in the
+// same order, with no fused multiply-add, so each lane gives those bits exactly. That matters:
+// a format 1.1 take file does not store a BVH take's points and orientations but recomputes
+// them with this kernel (HDF5Schema.md), and TestMocapBVHKinematics pins its output bit for
+// bit, against hashes and against the plain Eigen formulation.
+constexpr std::size_t Lanes = 8;
+
+struct Quaternions
 {
-  const double half = degrees * (M_PI / 360.0);
-  Eigen::Quaterniond q(std::cos(half), 0.0, 0.0, 0.0);
-  q.coeffs()[axis] = std::sin(half); // coeffs() is x, y, z, w
-  return q;
+  double W[Lanes], X[Lanes], Y[Lanes], Z[Lanes];
+};
+
+struct Vectors
+{
+  double X[Lanes], Y[Lanes], Z[Lanes];
+};
+
+void SetIdentity(Quaternions& q)
+{
+  for (std::size_t k = 0; k < Lanes; ++k)
+  {
+    q.W[k] = 1.0;
+    q.X[k] = 0.0;
+    q.Y[k] = 0.0;
+    q.Z[k] = 0.0;
+  }
 }
 
-// The bits of a channel value: a value is reused only when it is the same double, sign of
-// zero included.
-std::uint64_t Bits(double value)
+// r = a * b, in the order of Eigen's SSE2 quat_product for double (Geometry_SIMD.h):
+// xy = (w*b.xy + y*b.zw) -/+ swap(z*b.xy - x*b.zw), zw = (w*b.zw - y*b.xy) +/- swap(z*b.zw +
+// x*b.xy). `r` may be `a` or `b`.
+void Multiply(const Quaternions& a, const Quaternions& b, Quaternions& r)
 {
-  std::uint64_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  return bits;
+  for (std::size_t k = 0; k < Lanes; ++k)
+  {
+    const double aw = a.W[k], ax = a.X[k], ay = a.Y[k], az = a.Z[k];
+    const double bw = b.W[k], bx = b.X[k], by = b.Y[k], bz = b.Z[k];
+    const double x = (aw * bx + ay * bz) - (az * by - ax * bw);
+    const double y = (aw * by + ay * bw) + (az * bx - ax * bz);
+    const double z = (aw * bz - ay * bx) + (az * bw + ax * by);
+    const double w = (aw * bw - ay * by) - (az * bz + ax * bx);
+    r.W[k] = w;
+    r.X[k] = x;
+    r.Y[k] = y;
+    r.Z[k] = z;
+  }
 }
+
+// to = from + q * v (Eigen's _transformVector: uv = q.vec x v; uv += uv; v + w*uv + q.vec x uv).
+void MoveBy(const Vectors& from, const Quaternions& q, const Vectors& v, Vectors& to)
+{
+  for (std::size_t k = 0; k < Lanes; ++k)
+  {
+    const double qw = q.W[k], qx = q.X[k], qy = q.Y[k], qz = q.Z[k];
+    const double vx = v.X[k], vy = v.Y[k], vz = v.Z[k];
+    double ux = qy * vz - qz * vy;
+    double uy = qz * vx - qx * vz;
+    double uz = qx * vy - qy * vx;
+    ux += ux;
+    uy += uy;
+    uz += uz;
+    const double rx = (vx + qw * ux) + (qy * uz - qz * uy);
+    const double ry = (vy + qw * uy) + (qz * ux - qx * uz);
+    const double rz = (vz + qw * uz) + (qx * uy - qy * ux);
+    to.X[k] = from.X[k] + rx;
+    to.Y[k] = from.Y[k] + ry;
+    to.Z[k] = from.Z[k] + rz;
+  }
+}
+
+// Writes q normalised (Eigen's normalized(): the squared norm summed as SSE2 pairs, (x² + z²)
+// + (y² + w²), each coefficient divided by its square root unless it is 0) with w >= 0, as w,
+// x, y, z, for `count` frames of one joint.
+void StoreOrientations(const Quaternions& q, std::size_t count, std::size_t stride, double* out)
+{
+  double w[Lanes], x[Lanes], y[Lanes], z[Lanes];
+  for (std::size_t k = 0; k < Lanes; ++k)
+  {
+    const double squared = (q.X[k] * q.X[k] + q.Z[k] * q.Z[k]) + (q.Y[k] * q.Y[k] + q.W[k] * q.W[k]);
+    const bool scale = squared > 0.0;
+    const double norm = scale ? std::sqrt(squared) : 1.0;
+    w[k] = scale ? q.W[k] / norm : q.W[k];
+    x[k] = scale ? q.X[k] / norm : q.X[k];
+    y[k] = scale ? q.Y[k] / norm : q.Y[k];
+    z[k] = scale ? q.Z[k] / norm : q.Z[k];
+    if (w[k] < 0.0)
+    {
+      w[k] = -w[k];
+      x[k] = -x[k];
+      y[k] = -y[k];
+      z[k] = -z[k];
+    }
+  }
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    double* o = out + k * stride;
+    o[0] = w[k];
+    o[1] = x[k];
+    o[2] = y[k];
+    o[3] = z[k];
+  }
+}
+
+void StorePositions(const Vectors& p, std::size_t count, std::size_t stride, double* out)
+{
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    double* o = out + k * stride;
+    o[0] = p.X[k];
+    o[1] = p.Y[k];
+    o[2] = p.Z[k];
+  }
+}
+
+// The half-angle cosine and sine of every rotation channel value, computed once per distinct
+// value: many channels hold still for long stretches (a fifth of 01_01's: fingers, toes, the
+// root's unused ones), and a value equal to the previous frame's, bit for bit, reuses its
+// numbers.
+class HalfAngles
+{
+public:
+  explicit HalfAngles(std::size_t channels)
+    : Last(channels, 0)
+    , Cos(channels, 1.0)
+    , Sin(channels, 0.0)
+    , Known(channels, 0)
+  {
+  }
+
+  void Get(std::size_t channel, double degrees, double& c, double& s)
+  {
+    std::uint64_t bits;
+    std::memcpy(&bits, &degrees, sizeof bits);
+    if (!this->Known[channel] || bits != this->Last[channel])
+    {
+      const double half = degrees * (M_PI / 360.0);
+      this->Cos[channel] = std::cos(half);
+      this->Sin[channel] = std::sin(half);
+      this->Last[channel] = bits;
+      this->Known[channel] = 1;
+    }
+    c = this->Cos[channel];
+    s = this->Sin[channel];
+  }
+
+private:
+  std::vector<std::uint64_t> Last;
+  std::vector<double> Cos, Sin;
+  std::vector<unsigned char> Known; // not vector<bool>: a byte each is faster
+};
 
 void FrameRange(const Document& doc, const double* motion, std::size_t begin, std::size_t end,
                 double lengthScale, double* positions, double* orientations)
 {
   const std::size_t joints = doc.Joints.size();
   const std::size_t channels = static_cast<std::size_t>(doc.ChannelCount);
-  std::vector<Eigen::Quaterniond> rotation(joints);
-  std::vector<Eigen::Vector3d> position(joints);
-  // A joint's local rotation and translation depend on its channel values alone, and many
-  // channels hold still for long stretches (a fifth of 01_01's: fingers, toes, the root's
-  // unused ones): what is unchanged since the previous frame is reused, not recomputed. The
-  // reused values are the very doubles the same arithmetic gave before, so the output is
-  // bit for bit what computing every frame afresh gives.
-  std::vector<Eigen::Quaterniond> local(joints, Eigen::Quaterniond::Identity());
-  std::vector<Eigen::Vector3d> translation(joints, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Quaterniond> turn(channels, Eigen::Quaterniond::Identity());
-  std::vector<std::uint64_t> last(channels, 0);
-  for (std::size_t f = begin; f < end; ++f)
+  std::vector<Quaternions> rotation(joints);
+  std::vector<Vectors> position(joints);
+  Quaternions local, turn;
+  Vectors move;
+  HalfAngles halves(channels);
+  for (std::size_t f0 = begin; f0 < end; f0 += Lanes)
   {
-    const double* row = motion + f * channels;
-    const bool first = f == begin;
+    // A short last block repeats its last frame in the unused lanes (computed, not stored).
+    const std::size_t count = std::min(Lanes, end - f0);
+    const double* rows[Lanes];
+    for (std::size_t k = 0; k < Lanes; ++k)
+    {
+      rows[k] = motion + (f0 + std::min(k, count - 1)) * channels;
+    }
     for (std::size_t j = 0; j < joints; ++j)
     {
       const Joint& joint = doc.Joints[j];
-      const std::size_t count = joint.Channels.size();
       const std::size_t c0 = static_cast<std::size_t>(joint.FirstChannel);
-      bool changed = first;
-      for (std::size_t c = 0; c < count && !changed; ++c)
+      for (std::size_t k = 0; k < Lanes; ++k)
       {
-        changed = Bits(row[c0 + c]) != last[c0 + c];
+        move.X[k] = joint.Offset[0];
+        move.Y[k] = joint.Offset[1];
+        move.Z[k] = joint.Offset[2];
       }
-      if (changed)
+      SetIdentity(local);
+      for (std::size_t c = 0; c < joint.Channels.size(); ++c)
       {
-        Eigen::Vector3d move(joint.Offset[0], joint.Offset[1], joint.Offset[2]);
-        Eigen::Quaterniond product = Eigen::Quaterniond::Identity();
-        for (std::size_t c = 0; c < count; ++c)
+        const Channel channel = joint.Channels[c];
+        const int axis = ChannelAxis(channel);
+        if (IsRotation(channel))
         {
-          const Channel channel = joint.Channels[c];
-          const double value = row[c0 + c];
-          const std::uint64_t bits = Bits(value);
-          if (IsRotation(channel))
+          for (std::size_t k = 0; k < Lanes; ++k)
           {
-            if (first || bits != last[c0 + c])
-            {
-              turn[c0 + c] = AboutAxis(ChannelAxis(channel), value);
-            }
-            product = product * turn[c0 + c];
+            turn.X[k] = turn.Y[k] = turn.Z[k] = 0.0;
           }
-          else
+          double* sine = axis == 0 ? turn.X : (axis == 1 ? turn.Y : turn.Z);
+          for (std::size_t k = 0; k < Lanes; ++k)
           {
-            // A position channel holds the joint's whole local translation on its axis: it
-            // replaces OFFSET there (as Blender and bvhio read it), on the root as on any
-            // joint.
-            move[ChannelAxis(channel)] = value;
+            halves.Get(c0 + c, rows[k][c0 + c], turn.W[k], sine[k]);
           }
-          last[c0 + c] = bits;
+          Multiply(local, turn, local);
         }
-        move *= lengthScale;
-        local[j] = product;
-        translation[j] = move;
+        else
+        {
+          // A position channel holds the joint's whole local translation on its axis: it
+          // replaces OFFSET there (as Blender and bvhio read it), on the root as on any joint.
+          double* to = axis == 0 ? move.X : (axis == 1 ? move.Y : move.Z);
+          for (std::size_t k = 0; k < Lanes; ++k)
+          {
+            to[k] = rows[k][c0 + c];
+          }
+        }
+      }
+      for (std::size_t k = 0; k < Lanes; ++k)
+      {
+        move.X[k] *= lengthScale;
+        move.Y[k] *= lengthScale;
+        move.Z[k] *= lengthScale;
       }
       if (joint.Parent < 0)
       {
-        rotation[j] = local[j];
-        position[j] = translation[j];
+        rotation[j] = local;
+        position[j] = move;
       }
       else
       {
-        rotation[j] = rotation[joint.Parent] * local[j];
-        position[j] = position[joint.Parent] + rotation[joint.Parent] * translation[j];
+        const std::size_t parent = static_cast<std::size_t>(joint.Parent);
+        Multiply(rotation[parent], local, rotation[j]);
+        MoveBy(position[parent], rotation[parent], move, position[j]);
       }
-      const std::size_t sample = f * joints + j;
-      Eigen::Map<Eigen::Vector3d>(positions + 3 * sample) = position[j];
-      Eigen::Quaterniond q = rotation[j].normalized();
-      if (q.w() < 0.0)
-      {
-        q.coeffs() = -q.coeffs(); // one sign convention: w >= 0
-      }
-      QuaternionToWXYZ(q, orientations + 4 * sample);
+      const std::size_t sample = f0 * joints + j;
+      StorePositions(position[j], count, 3 * joints, positions + 3 * sample);
+      StoreOrientations(rotation[j], count, 4 * joints, orientations + 4 * sample);
     }
   }
 }

@@ -1123,11 +1123,11 @@ Handle OpenDataset(Id group, const std::string& name, DatasetShape& shape, std::
 namespace
 {
 // The reverse of WriteFilteredChunks: large datasets stored with exactly the writer's pipeline
-// (shuffle, deflate, Fletcher-32; file type = memory type) are read chunk by chunk with
-// H5Dread_chunk and verified, inflated and unshuffled on all cores. Rows [firstRow, firstRow +
-// rowCount) go to `out` (rowCount = 0: to the end); firstRow must be a multiple of the chunk
-// rows. Returns 1 when done, 0 to let H5Dread do it (any other layout or range), -1 on a
-// damaged chunk (with `error`).
+// (shuffle, deflate, Fletcher-32, or Fletcher-32 alone for undeflated ones; file type = memory
+// type) are read chunk by chunk with H5Dread_chunk and verified, inflated and unshuffled on all
+// cores. Rows [firstRow, firstRow + rowCount) go to `out` (rowCount = 0: to the end); firstRow
+// must be a multiple of the chunk rows. Returns 1 when done, 0 to let H5Dread do it (any other
+// layout or range), -1 on a damaged chunk (with `error`).
 int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::string& error,
   std::uint64_t firstRow = 0, std::uint64_t rowCount = 0)
 {
@@ -1140,18 +1140,25 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
       H5Sget_simple_extent_ndims(space.Get()) != 2 ||
       H5Sget_simple_extent_dims(space.Get(), dims, nullptr) != 2 ||
       H5Pget_layout(dcpl.Get()) != H5D_CHUNKED || H5Pget_chunk(dcpl.Get(), 2, chunk) != 2 ||
-      chunk[1] != dims[1] || chunk[0] == 0 || H5Tequal(fileType.Get(), nativeType) <= 0 ||
-      H5Pget_nfilters(dcpl.Get()) != 3)
+      chunk[1] != dims[1] || chunk[0] == 0 || H5Tequal(fileType.Get(), nativeType) <= 0)
   {
     return 0;
   }
-  const H5Z_filter_t expected[3] = { H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE,
+  const int filters = H5Pget_nfilters(dcpl.Get());
+  const bool deflated = filters == 3;
+  if (filters != 3 && filters != 1)
+  {
+    return 0;
+  }
+  const H5Z_filter_t pipeline[3] = { H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE,
                                      H5Z_FILTER_FLETCHER32 };
-  for (unsigned f = 0; f < 3; ++f)
+  const H5Z_filter_t* expected = deflated ? pipeline : pipeline + 2;
+  for (int f = 0; f < filters; ++f)
   {
     unsigned flags = 0;
     std::size_t values = 0;
-    if (H5Pget_filter2(dcpl.Get(), f, &flags, &values, nullptr, 0, nullptr, nullptr) != expected[f])
+    if (H5Pget_filter2(dcpl.Get(), static_cast<unsigned>(f), &flags, &values, nullptr, 0, nullptr,
+          nullptr) != expected[f])
     {
       return 0;
     }
@@ -1171,7 +1178,8 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
   // `rows`: the end of the range (rows past it in its last chunk are not stored).
   const std::uint64_t rows = rowCount > 0 ? firstRow + rowCount : dims[0];
   const std::uint64_t chunks = (rows + chunk[0] - 1) / chunk[0];
-  const std::size_t largestStored = compressBound(static_cast<uLong>(chunkBytes)) + 4;
+  const std::size_t largestStored =
+    (deflated ? compressBound(static_cast<uLong>(chunkBytes)) : chunkBytes) + 4;
   threads = threads > 0 ? threads : DefaultThreads();
   auto* bytes = static_cast<unsigned char*>(out);
 
@@ -1219,6 +1227,23 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
                          problems[c - first] = "chunk " + std::to_string(c) + " fails its checksum";
                          continue;
                        }
+                       const std::uint64_t begin = c * chunk[0];
+                       const std::size_t keepBytes =
+                         static_cast<std::size_t>(std::min<std::uint64_t>(chunk[0], rows - begin)) *
+                         rowBytes;
+                       unsigned char* to = bytes + (begin - firstRow) * rowBytes;
+                       if (!deflated)
+                       {
+                         if (packed != chunkBytes)
+                         {
+                           problems[c - first] = "chunk " + std::to_string(c) + " has " +
+                             std::to_string(packed) + " bytes instead of " +
+                             std::to_string(chunkBytes);
+                           continue;
+                         }
+                         std::memcpy(to, raw.data(), keepBytes);
+                         continue;
+                       }
                        if (uncompress(shuffled.data(), &length, raw.data(),
                                       static_cast<uLong>(packed)) != Z_OK ||
                            length != chunkBytes)
@@ -1227,12 +1252,8 @@ int ReadFilteredChunks(Id dataset, Id nativeType, void* out, int threads, std::s
                          continue;
                        }
                        // Unshuffle the rows that lie inside the dataset (an edge chunk is padded).
-                       const std::uint64_t begin = c * chunk[0];
                        const std::size_t count = chunkBytes / element;
-                       const std::size_t keep =
-                         static_cast<std::size_t>(std::min<std::uint64_t>(chunk[0], rows - begin)) *
-                         rowBytes / element;
-                       unsigned char* to = bytes + (begin - firstRow) * rowBytes;
+                       const std::size_t keep = keepBytes / element;
                        for (std::size_t b = 0; b < element; ++b)
                        {
                          const unsigned char* from = shuffled.data() + b * count;

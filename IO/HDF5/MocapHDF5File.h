@@ -199,6 +199,10 @@ struct StorageOptions
   std::uint64_t ChunkRows = 0;
   /// Deflate level 0-9; 0 stores the chunks uncompressed.
   int CompressionLevel = 4;
+  /// The same for format 1.1's decimal-encoded datasets (their integer differences). 0 by
+  /// default: inflating them cost as much as parsing the text they came from, and undeflated
+  /// they are already about half its size (HDF5Schema.md, "Performance").
+  int DecimalCompressionLevel = 0;
 };
 
 /**

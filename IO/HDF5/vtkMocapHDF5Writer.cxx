@@ -121,17 +121,19 @@ private:
         h5::EncodeDecimal(static_cast<const double*>(contiguous->GetVoidPointer(0)), rows,
           columns, decimal))
       {
+        h5::StorageOptions options = this->Options;
+        options.CompressionLevel = this->Options.DecimalCompressionLevel;
         if (decimal.FitsInt32)
         {
           std::vector<std::int32_t> narrow(decimal.Deltas.begin(), decimal.Deltas.end());
           decimal.Deltas = std::vector<std::int64_t>();
           dataset = h5::WriteNumericDataset(this->Group, link, H5T_NATIVE_INT32, narrow.data(),
-            rows, columns, this->Options, error);
+            rows, columns, options, error);
         }
         else
         {
           dataset = h5::WriteNumericDataset(this->Group, link, H5T_NATIVE_INT64,
-            decimal.Deltas.data(), rows, columns, this->Options, error);
+            decimal.Deltas.data(), rows, columns, options, error);
         }
       }
       else
@@ -306,6 +308,7 @@ void vtkMocapHDF5Writer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompressionLevel: " << this->CompressionLevel << "\n";
   os << indent << "ChunkFrames: " << this->ChunkFrames << "\n";
   os << indent << "Compact: " << this->Compact << "\n";
+  os << indent << "DecimalCompressionLevel: " << this->DecimalCompressionLevel << "\n";
 }
 
 int vtkMocapHDF5Writer::FillInputPortInformation(int port, vtkInformation* info)
@@ -485,6 +488,7 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
 
   h5::StorageOptions options;
   options.CompressionLevel = this->CompressionLevel;
+  options.DecimalCompressionLevel = this->DecimalCompressionLevel;
   const vtkIdType frames = vtkMocapTake::GetNumberOfFrames(take);
   const int joints = vtkMocapTake::GetNumberOfJoints(take);
 

@@ -30,6 +30,9 @@
  *   orientations not at all when the reader's forward kinematics of its channels gives them
  *   back bit for bit (the reader recomputes them). 0 writes format 1.0's layout (every array
  *   as it is in memory; version "1.0", read by 1.0 readers). CompressionLevel 0 implies 0.
+ * - DecimalCompressionLevel: deflate level 0-9 of the compact storage's decimal-encoded
+ *   arrays, default 0 (stored undeflated: a BVH take's file is then about half its text and
+ *   reads several times faster than deflated; HDF5Schema.md, "Performance").
  */
 #ifndef vtkMocapHDF5Writer_h
 #define vtkMocapHDF5Writer_h
@@ -96,6 +99,12 @@ public:
   ///@}
 
   ///@{
+  /// Deflate level of decimal-encoded arrays, default 0 (not deflated).
+  vtkSetClampMacro(DecimalCompressionLevel, int, 0, 9);
+  vtkGetMacro(DecimalCompressionLevel, int);
+  ///@}
+
+  ///@{
   /// The analog channels (input port 1, optional).
   void SetAnalogData(vtkTable* analog);
   void SetAnalogConnection(vtkAlgorithmOutput* output);
@@ -120,6 +129,7 @@ protected:
   int CompressionLevel = 4;
   int ChunkFrames = 1024;
   vtkTypeBool Compact = 1;
+  int DecimalCompressionLevel = 0;
 
 private:
   vtkMocapHDF5Writer(const vtkMocapHDF5Writer&) = delete;

@@ -12,7 +12,11 @@
 #include "vtkMocapHDF5Writer.h"
 
 #include "vtkAbstractArray.h"
+#include "MocapParallel.h"
+#include "MocapSampleArrays.h"
+
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -20,6 +24,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -150,8 +155,48 @@ struct Variant
   const char* Label;
   int Compact;
   int Level;
+  int DecimalLevel;
   int ChunkFrames;
 };
+
+// The least any reader of this take does: allocate its arrays as the readers do (huge pages
+// above a few MiB) and write every value once, on the readers' threads. No file is read and
+// no number computed, so no layout can read the take faster than this on this machine.
+void AllocateAndFill(vtkPolyData* take)
+{
+  auto fill = [](vtkDataArray* like) {
+    vtkNew<vtkDoubleArray> doubles;
+    vtkNew<vtkUnsignedCharArray> bytes;
+    const int components = like->GetNumberOfComponents();
+    const vtkIdType tuples = like->GetNumberOfTuples();
+    vtkDataArray* array = like->GetDataType() == VTK_UNSIGNED_CHAR
+      ? static_cast<vtkDataArray*>(bytes)
+      : static_cast<vtkDataArray*>(doubles);
+    if (array == bytes.Get())
+    {
+      mocap::AllocateSamples(bytes, components, tuples);
+    }
+    else
+    {
+      mocap::AllocateSamples(doubles, components, tuples);
+    }
+    auto* memory = static_cast<unsigned char*>(array->GetVoidPointer(0));
+    const std::size_t size = static_cast<std::size_t>(tuples) * components *
+      static_cast<std::size_t>(array->GetDataTypeSize());
+    mocap::ParallelRanges(size, Threads,
+      [&](int, std::size_t begin, std::size_t end)
+      { std::memset(memory + begin, 1, end - begin); });
+  };
+  fill(take->GetPoints()->GetData());
+  for (int i = 0; i < take->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    fill(take->GetPointData()->GetArray(i));
+  }
+  if (vtkDataArray* motion = take->GetFieldData()->GetArray("BVH:Motion"))
+  {
+    fill(motion);
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -172,12 +217,15 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkPolyData> take = ReadBVH(bvh);
 
   const Variant variants[] = {
-    { "1.0 layout (Compact 0), deflate 4, 1024 frames/chunk", 0, 4, 1024 },
-    { "1.1 compact, deflate 4, 1024 frames/chunk", 1, 4, 1024 },
-    { "1.1 compact, deflate 4, 4096 frames/chunk", 1, 4, 4096 },
-    { "1.1 compact, deflate 4, 16384 frames/chunk", 1, 4, 16384 },
-    { "1.1 compact, deflate 1, 1024 frames/chunk", 1, 1, 1024 },
-    { "1.1 compact, deflate 9, 1024 frames/chunk", 1, 9, 1024 },
+    { "1.0 layout (Compact 0), deflate 4, 1024 frames/chunk", 0, 4, 0, 1024 },
+    { "1.1 compact, decimals undeflated, 1024 frames/chunk (default)", 1, 4, 0, 1024 },
+    { "1.1 compact, decimals undeflated, 4096 frames/chunk", 1, 4, 0, 4096 },
+    { "1.1 compact, decimals deflate 1, 1024 frames/chunk", 1, 4, 1, 1024 },
+    { "1.1 compact, decimals deflate 4, 1024 frames/chunk (the default before 2026-12-24)", 1,
+      4, 4, 1024 },
+    { "1.1 compact, decimals deflate 9, 1024 frames/chunk", 1, 4, 9, 1024 },
+    { "nothing deflated (level 0: 1.0 layout, points stored), 1024 frames/chunk", 1, 0, 0,
+      1024 },
   };
   std::printf("BVH %s: %.1f MB, %d runs each, readers' NumberOfThreads %d\n", bvh.c_str(),
     bvhSize / 1e6, runs, Threads);
@@ -186,12 +234,13 @@ int main(int argc, char* argv[])
               "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Variant& v : variants)
   {
-    if (!all && (v.Compact != 1 || v.Level != 4 || v.ChunkFrames != 1024))
+    if (!all && (v.Compact != 1 || v.Level != 4 || v.DecimalLevel != 0 || v.ChunkFrames != 1024))
     {
       continue;
     }
     const std::string file = outdir + "/bench-" + std::to_string(v.Compact) + "-" +
-      std::to_string(v.Level) + "-" + std::to_string(v.ChunkFrames) + ".h5";
+      std::to_string(v.Level) + "-" + std::to_string(v.DecimalLevel) + "-" +
+      std::to_string(v.ChunkFrames) + ".h5";
     std::vector<double> write;
     for (int r = 0; r < std::min(runs, 3); ++r)
     {
@@ -200,6 +249,7 @@ int main(int argc, char* argv[])
       writer->SetFileName(file.c_str());
       writer->SetCompact(v.Compact);
       writer->SetCompressionLevel(v.Level);
+      writer->SetDecimalCompressionLevel(v.DecimalLevel);
       writer->SetChunkFrames(v.ChunkFrames);
       write.push_back(Time([&] { writer->Write(); }).Wall);
       if (writer->GetErrorCode() != 0)
@@ -230,5 +280,20 @@ int main(int argc, char* argv[])
       v.Label, size / 1e6, size / bvhSize, Median(write), rw, rc, bw, bc, bw / rw, bc / rc);
     std::fflush(stdout);
   }
+  std::vector<double> floorWall, floorCpu, bvhWall, bvhCpu;
+  for (int r = 0; r < runs; ++r)
+  {
+    const Times f = Time([&] { AllocateAndFill(take); });
+    const Times b = Time([&] { ReadBVH(bvh); });
+    floorWall.push_back(f.Wall);
+    floorCpu.push_back(f.Cpu);
+    bvhWall.push_back(b.Wall);
+    bvhCpu.push_back(b.Cpu);
+  }
+  const double fw = Median(floorWall), fc = Median(floorCpu);
+  const double bw = Median(bvhWall), bc = Median(bvhCpu);
+  std::printf("| floor: allocate and write the take's arrays, read nothing | | | | %.3f | %.3f "
+              "| %.3f | %.3f | %.2fx | %.2fx |\n",
+    fw, fc, bw, bc, bw / fw, bc / fc);
   return 0;
 }

@@ -9,9 +9,13 @@
 #include "MocapMappedFile.h"
 #include "MocapTestSupport.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -108,4 +112,132 @@ TEST(TestMocapBVHKinematics, CorpusTakesArePinnedBitForBit)
   ExpectPinned(example, 3383589961665785649ull, 17921809110869496906ull);
   MOCAP_CORPUS_FILE_OR_SKIP(simple, "bvh_anim/test_simple.bvh");
   ExpectPinned(simple, 14676964202947086592ull, 8315201295077634389ull);
+}
+
+namespace
+{
+// The kernel's arithmetic in its plain form, one frame and one joint at a time with Eigen's
+// quaternions: what the blocked kernel must reproduce bit for bit.
+void ReferenceKinematics(const mocap::bvh::Document& doc, const double* motion,
+  std::size_t frames, double lengthScale, double* positions, double* orientations)
+{
+  const std::size_t joints = doc.Joints.size();
+  std::vector<Eigen::Quaterniond> rotation(joints);
+  std::vector<Eigen::Vector3d> position(joints);
+  for (std::size_t f = 0; f < frames; ++f)
+  {
+    const double* row = motion + f * static_cast<std::size_t>(doc.ChannelCount);
+    for (std::size_t j = 0; j < joints; ++j)
+    {
+      const mocap::bvh::Joint& joint = doc.Joints[j];
+      Eigen::Vector3d move(joint.Offset[0], joint.Offset[1], joint.Offset[2]);
+      Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
+      for (std::size_t c = 0; c < joint.Channels.size(); ++c)
+      {
+        const double value = row[joint.FirstChannel + c];
+        const int axis = mocap::bvh::ChannelAxis(joint.Channels[c]);
+        if (mocap::bvh::IsRotation(joint.Channels[c]))
+        {
+          const double half = value * (M_PI / 360.0);
+          Eigen::Quaterniond turn(std::cos(half), 0.0, 0.0, 0.0);
+          turn.coeffs()[axis] = std::sin(half);
+          local = local * turn;
+        }
+        else
+        {
+          move[axis] = value;
+        }
+      }
+      move *= lengthScale;
+      if (joint.Parent < 0)
+      {
+        rotation[j] = local;
+        position[j] = move;
+      }
+      else
+      {
+        rotation[j] = rotation[joint.Parent] * local;
+        position[j] = position[joint.Parent] + rotation[joint.Parent] * move;
+      }
+      Eigen::Map<Eigen::Vector3d>(positions + 3 * (f * joints + j)) = position[j];
+      Eigen::Quaterniond q = rotation[j].normalized();
+      if (q.w() < 0.0)
+      {
+        q.coeffs() = -q.coeffs();
+      }
+      double* o = orientations + 4 * (f * joints + j);
+      o[0] = q.w();
+      o[1] = q.x();
+      o[2] = q.y();
+      o[3] = q.z();
+    }
+  }
+}
+} // namespace
+
+// Random hierarchies (any channel order, position channels on any joint, repeated axes, End
+// Sites, joints without channels) and random motion (signed zeros, large and tiny angles,
+// values held for several frames, frame counts that are not a multiple of the kernel's block):
+// the kernel on 1 to 3 threads equals the plain formulation in every bit.
+TEST(TestMocapBVHKinematics, EqualsThePlainQuaternionArithmeticBitForBit)
+{
+  std::mt19937_64 random(20261224);
+  const mocap::bvh::Channel all[] = { mocap::bvh::Channel::Xposition,
+    mocap::bvh::Channel::Yposition, mocap::bvh::Channel::Zposition,
+    mocap::bvh::Channel::Xrotation, mocap::bvh::Channel::Yrotation,
+    mocap::bvh::Channel::Zrotation };
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    mocap::bvh::Document doc;
+    const int joints = 1 + static_cast<int>(random() % 12);
+    for (int j = 0; j < joints; ++j)
+    {
+      mocap::bvh::Joint joint;
+      joint.Parent = j == 0 ? -1 : static_cast<int>(random() % j);
+      joint.EndSite = j > 0 && random() % 5 == 0;
+      for (double& o : joint.Offset)
+      {
+        o = random() % 4 == 0 ? 0.0 : 30.0 * uniform(random);
+      }
+      const int channels = joint.EndSite ? 0 : static_cast<int>(random() % 7);
+      for (int c = 0; c < channels; ++c)
+      {
+        joint.Channels.push_back(all[random() % 6]);
+      }
+      joint.FirstChannel = doc.ChannelCount;
+      doc.ChannelCount += channels;
+      doc.Joints.push_back(joint);
+    }
+    const std::size_t frames = 1 + random() % 40;
+    std::vector<double> motion(frames * doc.ChannelCount);
+    for (std::size_t i = 0; i < motion.size(); ++i)
+    {
+      const unsigned kind = random() % 8;
+      const bool hold = i >= static_cast<std::size_t>(doc.ChannelCount) && kind == 0;
+      motion[i] = hold ? motion[i - doc.ChannelCount]
+        : kind == 1   ? 0.0
+        : kind == 2   ? -0.0
+        : kind == 3   ? 720.0 * uniform(random)
+        : kind == 4   ? 1e-9 * uniform(random)
+        : kind == 5   ? 180.0
+                      : 180.0 * uniform(random);
+    }
+    const double scale = trial % 3 == 0 ? 1.0 : 100.0 * std::abs(uniform(random));
+    std::vector<double> expectedPositions(frames * joints * 3), expectedOrientations(frames * joints * 4);
+    ReferenceKinematics(doc, motion.data(), frames, scale, expectedPositions.data(),
+      expectedOrientations.data());
+    for (int threads : { 1, 2, 3 })
+    {
+      std::vector<double> positions(expectedPositions.size()), orientations(expectedOrientations.size());
+      mocap::bvh::ForwardKinematics(doc, motion.data(), frames, scale, positions.data(),
+        orientations.data(), threads);
+      ASSERT_EQ(0, std::memcmp(positions.data(), expectedPositions.data(),
+        positions.size() * sizeof(double)))
+        << "trial " << trial << ", " << threads << " threads: positions";
+      ASSERT_EQ(0, std::memcmp(orientations.data(), expectedOrientations.data(),
+        orientations.size() * sizeof(double)))
+        << "trial " << trial << ", " << threads << " threads: orientations";
+    }
+  }
 }
