@@ -19,11 +19,27 @@ namespace
 // across joints, never across frames). A frame's numbers are still those of the one-frame
 // quaternion arithmetic this kernel has always had: every operation below is the one Eigen
 // 3.4's Quaterniond code performs (its SSE2 product, `_transformVector`, `normalized`), in the
-// same order, with no fused multiply-add, so each lane gives those bits exactly. That matters:
-// a format 1.1 take file does not store a BVH take's points and orientations but recomputes
-// them with this kernel (HDF5Schema.md), and TestMocapBVHKinematics pins its output bit for
-// bit, against hashes and against the plain Eigen formulation.
+// same order, with no fused multiply-add (CMakeLists.txt compiles this file with
+// -ffp-contract=off), so each lane gives those bits exactly. That matters: a format 1.1+ take
+// file does not store a BVH take's points and orientations but recomputes them with this
+// kernel (HDF5Schema.md), and TestMocapBVHKinematics pins its output bit for bit, against
+// hashes and against the plain Eigen formulation.
 constexpr std::size_t Lanes = 8;
+constexpr std::uint64_t SignBit = std::uint64_t(1) << 63;
+
+std::uint64_t Bits(double value)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+double FromBits(std::uint64_t bits)
+{
+  double value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
 
 struct Quaternions
 {
@@ -96,20 +112,17 @@ void StoreOrientations(const Quaternions& q, std::size_t count, std::size_t stri
   double w[Lanes], x[Lanes], y[Lanes], z[Lanes];
   for (std::size_t k = 0; k < Lanes; ++k)
   {
-    const double squared = (q.X[k] * q.X[k] + q.Z[k] * q.Z[k]) + (q.Y[k] * q.Y[k] + q.W[k] * q.W[k]);
-    const bool scale = squared > 0.0;
-    const double norm = scale ? std::sqrt(squared) : 1.0;
-    w[k] = scale ? q.W[k] / norm : q.W[k];
-    x[k] = scale ? q.X[k] / norm : q.X[k];
-    y[k] = scale ? q.Y[k] / norm : q.Y[k];
-    z[k] = scale ? q.Z[k] / norm : q.Z[k];
-    if (w[k] < 0.0)
-    {
-      w[k] = -w[k];
-      x[k] = -x[k];
-      y[k] = -y[k];
-      z[k] = -z[k];
-    }
+    // Written as selects, not branches, so that the loop runs on vector registers (x / 1 is
+    // x, and negation is flipping the sign bit).
+    const double squared =
+      (q.X[k] * q.X[k] + q.Z[k] * q.Z[k]) + (q.Y[k] * q.Y[k] + q.W[k] * q.W[k]);
+    const double norm = squared > 0.0 ? std::sqrt(squared) : 1.0;
+    const double unitW = q.W[k] / norm;
+    const std::uint64_t flip = unitW < 0.0 ? SignBit : 0;
+    w[k] = FromBits(Bits(unitW) ^ flip);
+    x[k] = FromBits(Bits(q.X[k] / norm) ^ flip);
+    y[k] = FromBits(Bits(q.Y[k] / norm) ^ flip);
+    z[k] = FromBits(Bits(q.Z[k] / norm) ^ flip);
   }
   for (std::size_t k = 0; k < count; ++k)
   {
@@ -132,10 +145,76 @@ void StorePositions(const Vectors& p, std::size_t count, std::size_t stride, dou
   }
 }
 
-// The half-angle cosine and sine of every rotation channel value, computed once per distinct
-// value: many channels hold still for long stretches (a fifth of 01_01's: fingers, toes, the
-// root's unused ones), and a value equal to the previous frame's, bit for bit, reuses its
-// numbers.
+// fdlibm's minimax polynomials for sin and cos on [-pi/4, pi/4] (k_sin.c, k_cos.c; error
+// below 1 ulp there).
+constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                 S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                 S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                 C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                 C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+// Above this a half angle is first reduced modulo 360 degrees (fmod is exact), so that the
+// quarter turns below stay exact integers.
+constexpr double LargeHalfAngle = 0x1p40;
+
+double ReduceHalfAngle(double half)
+{
+  return std::fabs(half) < LargeHalfAngle ? half : std::fmod(half, 360.0);
+}
+
+// cos and sin of `half` degrees, |half| < LargeHalfAngle (or NaN), branch-free so that a loop of
+// it runs on vector registers. half = r + 90 q with q the nearest integer (the magic-number
+// rounding leaves q mod 4 in the low bits of `shifted`) and r = half - 90 q exact (|r| <= 45 +
+// a rounding, a multiple of half's ulp no larger than half); then the polynomials of r in
+// radians, swapped and negated by quadrant.
+inline void ReducedCosSin(double half, double& cosine, double& sine)
+{
+  constexpr double Round = 0x1.8p52;
+  const double shifted = half * (1.0 / 90.0) + Round;
+  const double turns = shifted - Round;
+  const std::uint64_t quadrant = Bits(shifted);
+  const double x = (half - 90.0 * turns) * (M_PI / 180.0);
+  const double z = x * x;
+  const double sinPolynomial =
+    x + (z * x) * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+  const double sinR = std::copysign(sinPolynomial, x); // the same but for sin(-0) = -0
+  const double cosR =
+    1.0 - (0.5 * z - z * (z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))))));
+  // q odd: cos and sin swap; sin < 0 for q = 2, 3 and cos < 0 for q = 1, 2 (mod 4).
+  const std::uint64_t swap = std::uint64_t(0) - (quadrant & 1);
+  const std::uint64_t c = (Bits(sinR) & swap) | (Bits(cosR) & ~swap);
+  const std::uint64_t s = (Bits(cosR) & swap) | (Bits(sinR) & ~swap);
+  cosine = FromBits(c ^ (((quadrant + 1) & 2) << 62));
+  sine = FromBits(s ^ ((quadrant & 2) << 62));
+}
+
+// HalfAngleCosSin for a block of frames.
+void PortableHalfAngles(const double* degrees, double* cosine, double* sine)
+{
+  double half[Lanes];
+  bool large = false;
+  for (std::size_t k = 0; k < Lanes; ++k)
+  {
+    half[k] = 0.5 * degrees[k];
+    large |= !(std::fabs(half[k]) < LargeHalfAngle);
+  }
+  if (large)
+  {
+    for (std::size_t k = 0; k < Lanes; ++k)
+    {
+      half[k] = ReduceHalfAngle(half[k]);
+    }
+  }
+  for (std::size_t k = 0; k < Lanes; ++k)
+  {
+    ReducedCosSin(half[k], cosine[k], sine[k]);
+  }
+}
+
+// SinCos::Libm: the half-angle cosine and sine of every rotation channel value, computed once
+// per distinct value: many channels hold still for long stretches (a fifth of 01_01's:
+// fingers, toes, the root's unused ones), and a value equal to the previous frame's, bit for
+// bit, reuses its numbers (libm's sin and cos are several times the cost of the comparison).
 class HalfAngles
 {
 public:
@@ -149,8 +228,7 @@ public:
 
   void Get(std::size_t channel, double degrees, double& c, double& s)
   {
-    std::uint64_t bits;
-    std::memcpy(&bits, &degrees, sizeof bits);
+    const std::uint64_t bits = Bits(degrees);
     if (!this->Known[channel] || bits != this->Last[channel])
     {
       const double half = degrees * (M_PI / 360.0);
@@ -170,7 +248,7 @@ private:
 };
 
 void FrameRange(const Document& doc, const double* motion, std::size_t begin, std::size_t end,
-                double lengthScale, double* positions, double* orientations)
+                double lengthScale, double* positions, double* orientations, SinCos sinCos)
 {
   const std::size_t joints = doc.Joints.size();
   const std::size_t channels = static_cast<std::size_t>(doc.ChannelCount);
@@ -210,9 +288,21 @@ void FrameRange(const Document& doc, const double* motion, std::size_t begin, st
             turn.X[k] = turn.Y[k] = turn.Z[k] = 0.0;
           }
           double* sine = axis == 0 ? turn.X : (axis == 1 ? turn.Y : turn.Z);
-          for (std::size_t k = 0; k < Lanes; ++k)
+          if (sinCos == SinCos::Portable)
           {
-            halves.Get(c0 + c, rows[k][c0 + c], turn.W[k], sine[k]);
+            double degrees[Lanes];
+            for (std::size_t k = 0; k < Lanes; ++k)
+            {
+              degrees[k] = rows[k][c0 + c];
+            }
+            PortableHalfAngles(degrees, turn.W, sine);
+          }
+          else
+          {
+            for (std::size_t k = 0; k < Lanes; ++k)
+            {
+              halves.Get(c0 + c, rows[k][c0 + c], turn.W[k], sine[k]);
+            }
           }
           Multiply(local, turn, local);
         }
@@ -252,14 +342,23 @@ void FrameRange(const Document& doc, const double* motion, std::size_t begin, st
 }
 } // namespace
 
+void HalfAngleCosSin(double degrees, double& cosine, double& sine)
+{
+  ReducedCosSin(ReduceHalfAngle(0.5 * degrees), cosine, sine);
+}
+
 void ForwardKinematics(const Document& doc, const double* motion, std::size_t frames,
-                       double lengthScale, double* positions, double* orientations, int threads)
+                       double lengthScale, double* positions, double* orientations, int threads,
+                       SinCos sinCos)
 {
   // Below about a thousand frames a second thread costs more than it saves.
   threads = std::max(1, std::min<int>(threads, static_cast<int>(frames / 1024) + 1));
   ParallelRanges(frames, threads,
                  [&](int, std::size_t begin, std::size_t end)
-                 { FrameRange(doc, motion, begin, end, lengthScale, positions, orientations); });
+                 {
+                   FrameRange(doc, motion, begin, end, lengthScale, positions, orientations,
+                              sinCos);
+                 });
 }
 } // namespace bvh
 } // namespace mocap

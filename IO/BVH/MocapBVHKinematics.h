@@ -20,12 +20,37 @@ namespace mocap
 namespace bvh
 {
 /**
+ * How the kernel computes the half-angle cosines and sines of the rotation channels, the only
+ * part of its arithmetic that is not +, -, *, / or sqrt. It names the numbers a format 1.1+
+ * take file recomputes (HDF5Schema.md, "derived arrays"), so both stay readable:
+ * - Libm: std::cos and std::sin (glibc). Their last bit depends on the machine: glibc picks an
+ *   FMA or an SSE2 implementation by CPU, and the two differ (TestMocapBVHKinematics runs the
+ *   kernel under both). What MocapVTK computed until 2026-12-24; kept to read files named so.
+ * - Portable: HalfAngleCosSin below, the same bits on every IEEE-754 machine, and about four
+ *   times faster (it runs on vector registers). The default.
+ */
+enum class SinCos
+{
+  Libm = 1,
+  Portable = 2
+};
+
+/**
+ * cos and sin of half of `degrees` (an angle in degrees), from IEEE basic operations alone:
+ * exact reduction to [-45, 45] degrees of the half angle, then fdlibm's minimax polynomials
+ * (k_sin.c, k_cos.c) in radians. Within 2 ulp of the true values (tested against long double);
+ * exactly 0 and +-1 at multiples of 90 degrees of the half angle; sin keeps the sign of zero.
+ */
+MOCAPVTKIOBVH_EXPORT void HalfAngleCosSin(double degrees, double& cosine, double& sine);
+
+/**
  * Fill `positions` (frames x joints x 3) and `orientations` (frames x joints x 4, quaternions
  * w, x, y, z) from `motion` (frames x ChannelCount, degrees and file length units). Lengths
  * are multiplied by `lengthScale`. Work is split across `threads` threads by frame.
  */
 MOCAPVTKIOBVH_EXPORT void ForwardKinematics(const Document& doc, const double* motion,
-  std::size_t frames, double lengthScale, double* positions, double* orientations, int threads);
+  std::size_t frames, double lengthScale, double* positions, double* orientations, int threads,
+  SinCos sinCos = SinCos::Portable);
 } // namespace bvh
 } // namespace mocap
 

@@ -22,7 +22,7 @@ using Id = std::int64_t;
 
 /// The format version this code writes; a reader accepts any file of the same major version.
 constexpr int FormatMajor = 1;
-constexpr int FormatMinor = 1;
+constexpr int FormatMinor = 2;
 constexpr const char* FormatVersionAttribute = "mocapvtk_format_version";
 constexpr const char* TakesGroup = "takes";
 
@@ -55,7 +55,11 @@ constexpr const char* Encoding = "encoding";                  // "decimal" (or "
 constexpr const char* DecimalEncoding = "decimal";
 constexpr const char* DecimalExponents = "decimal_exponents"; // int64 per column
 constexpr const char* Derived = "derived";                    // on an empty placeholder dataset
+// format 1.1: the kernel with libm's sin and cos (mocap::bvh::SinCos::Libm), whose last bits
+// depend on the CPU; read, no longer written
 constexpr const char* BVHForwardKinematics = "bvh_forward_kinematics";
+// format 1.2: the kernel with its own sin and cos (SinCos::Portable), the same on every machine
+constexpr const char* BVHForwardKinematicsPortable = "bvh_forward_kinematics_portable";
 constexpr const char* LengthScale = "length_scale";           // double, on derived `points`
 } // namespace schema
 

@@ -157,7 +157,7 @@ bool ReaderScale(vtkPolyData* take, double& scale)
 }
 } // namespace
 
-bool IsBVHForwardKinematics(vtkPolyData* take, int threads, double& scale)
+bool IsBVHForwardKinematics(vtkPolyData* take, bvh::SinCos sinCos, int threads, double& scale)
 {
   Inputs in;
   std::string error;
@@ -176,7 +176,7 @@ bool IsBVHForwardKinematics(vtkPolyData* take, int threads, double& scale)
   {
     const std::size_t n = std::min(block, in.Frames - first);
     bvh::ForwardKinematics(in.Doc, in.Motion + first * in.Doc.ChannelCount, n, scale,
-      points.get(), orientations.get(), threads);
+      points.get(), orientations.get(), threads, sinCos);
     if (std::memcmp(points.get(), in.Points + first * joints * 3, n * joints * 3 * 8) != 0 ||
       std::memcmp(orientations.get(), in.Orientations + first * joints * 4,
         n * joints * 4 * 8) != 0)
@@ -187,7 +187,8 @@ bool IsBVHForwardKinematics(vtkPolyData* take, int threads, double& scale)
   return true;
 }
 
-bool ComputeBVHForwardKinematics(vtkPolyData* take, double scale, int threads, std::string& error)
+bool ComputeBVHForwardKinematics(
+  vtkPolyData* take, double scale, bvh::SinCos sinCos, int threads, std::string& error)
 {
   Inputs in;
   if (!Gather(take, in, error))
@@ -200,7 +201,7 @@ bool ComputeBVHForwardKinematics(vtkPolyData* take, double scale, int threads, s
     return false;
   }
   bvh::ForwardKinematics(
-    in.Doc, in.Motion, in.Frames, scale, in.Points, in.Orientations, threads);
+    in.Doc, in.Motion, in.Frames, scale, in.Points, in.Orientations, threads, sinCos);
   return true;
 }
 } // namespace hdf5

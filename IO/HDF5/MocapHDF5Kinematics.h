@@ -7,6 +7,8 @@
 #ifndef MocapHDF5Kinematics_h
 #define MocapHDF5Kinematics_h
 
+#include "MocapBVHKinematics.h"
+
 #include <string>
 
 class vtkPolyData;
@@ -21,7 +23,7 @@ namespace hdf5
  * `BVH:FileUnits` and `Units` field data; 1 when they agree). `scale` receives that factor.
  * Checked in blocks of frames, so it needs little memory beyond the take.
  */
-bool IsBVHForwardKinematics(vtkPolyData* take, int threads, double& scale);
+bool IsBVHForwardKinematics(vtkPolyData* take, bvh::SinCos sinCos, int threads, double& scale);
 
 /**
  * Fill `take`'s points (3 components) and point-data `Orientation` (4 components), both
@@ -29,7 +31,8 @@ bool IsBVHForwardKinematics(vtkPolyData* take, int threads, double& scale);
  * Every field-data array it uses is checked first (a damaged file gives a message naming the
  * array, never a crash).
  */
-bool ComputeBVHForwardKinematics(vtkPolyData* take, double scale, int threads, std::string& error);
+bool ComputeBVHForwardKinematics(
+  vtkPolyData* take, double scale, bvh::SinCos sinCos, int threads, std::string& error);
 } // namespace hdf5
 } // namespace mocap
 

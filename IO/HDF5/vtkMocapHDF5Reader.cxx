@@ -48,7 +48,15 @@ struct LoadedArray
   std::int64_t Index = 0;
   vtkSmartPointer<vtkAbstractArray> Array;
   std::string Role;
-  bool Derived = false; // format 1.1: allocated, to be recomputed (HDF5Schema.md)
+  bool Derived = false; // format 1.1+: allocated, to be recomputed (HDF5Schema.md)
+  std::string Derivation; // its `derived` name, which says by what arithmetic
+};
+
+// A derived array of a group: its name and `derived` name.
+struct DerivedArray
+{
+  std::string Name;
+  std::string Derivation;
 };
 
 // A numeric array of `components` x `tuples` values. The take's big double and byte arrays
@@ -342,7 +350,8 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
   }
   if (!derived.empty())
   {
-    if (derived != h5::schema::BVHForwardKinematics)
+    if (derived != h5::schema::BVHForwardKinematics &&
+      derived != h5::schema::BVHForwardKinematicsPortable)
     {
       return fail("is derived by '" + derived +
         "', which this reader does not know (the file is of a newer format: update MocapVTK)");
@@ -365,6 +374,7 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
       return fail("not enough memory for " + std::to_string(values) + " values");
     }
     out.Derived = true;
+    out.Derivation = derived;
   }
   else if (!encoding.empty() && !(type == VTK_STRING && encoding == "bytes"))
   {
@@ -559,7 +569,7 @@ int AttributeTypeFromName(const std::string& name)
 // of derived (format 1.1) arrays, still to be computed, go to `derived`.
 bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTuples,
                     const char* expectedWhat, vtkFieldData* fd, int threads, std::string& error,
-                    std::vector<std::string>* derived = nullptr,
+                    std::vector<DerivedArray>* derived = nullptr,
                     const Striding& strided = Striding())
 {
   h5::ErrorScope quiet;
@@ -608,7 +618,8 @@ bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTupl
           "points and point data may be";
         return false;
       }
-      derived->push_back(loaded.Array->GetName() ? loaded.Array->GetName() : "");
+      derived->push_back(
+        { loaded.Array->GetName() ? loaded.Array->GetName() : "", loaded.Derivation });
     }
     const int position = fd->AddArray(loaded.Array);
     const int role = AttributeTypeFromName(loaded.Role);
@@ -864,7 +875,7 @@ bool vtkMocapHDF5Reader::ReadTake(
   take->SetPoints(pointSet);
   this->UpdateProgress(0.4);
 
-  std::vector<std::string> derived;
+  std::vector<DerivedArray> derived;
   if (!ReadArrayGroup(group.Get(), h5::schema::PointData, points,
                       "the take declares frames x joints =", take->GetPointData(), threads,
                       error, &derived, perPoint))
@@ -900,13 +911,19 @@ bool vtkMocapHDF5Reader::ReadTake(
   {
     double scale = 0.0;
     h5::Handle pointsDataset(H5Dopen2(group.Get(), h5::schema::Points, H5P_DEFAULT));
-    if (!coordinates.Derived || derived.size() != 1 || derived[0] != mocap::arrays::Orientation ||
-      !pointsDataset.Valid() ||
+    if (!coordinates.Derived || derived.size() != 1 ||
+      derived[0].Name != mocap::arrays::Orientation ||
+      derived[0].Derivation != coordinates.Derivation || !pointsDataset.Valid() ||
       !h5::ReadDoubleAttribute(pointsDataset.Get(), h5::schema::LengthScale, scale, error) ||
-      !mocap::hdf5::ComputeBVHForwardKinematics(take, scale, threads, error))
+      !mocap::hdf5::ComputeBVHForwardKinematics(take, scale,
+        coordinates.Derivation == h5::schema::BVHForwardKinematics ? mocap::bvh::SinCos::Libm
+                                                                   : mocap::bvh::SinCos::Portable,
+        threads, error))
     {
       error = where + "cannot recompute its points and orientations from the BVH channels: " +
-        (error.empty() ? "only points and Orientation, together, can be derived" : error);
+        (error.empty() ? "only points and Orientation, together and by the same arithmetic, "
+                         "can be derived"
+                       : error);
       return false;
     }
   }

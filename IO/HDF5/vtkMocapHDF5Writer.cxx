@@ -278,7 +278,7 @@ bool WriteAttributes(h5::Id group, vtkFieldData* fd, vtkDataSetAttributes* attri
     }
     const int role = attributes ? attributes->IsArrayAnAttribute(i) : -1;
     if (!writer.Write(array, i, role, error, std::string(),
-          array == derived ? h5::schema::BVHForwardKinematics : nullptr))
+          array == derived ? h5::schema::BVHForwardKinematicsPortable : nullptr))
     {
       return false;
     }
@@ -521,12 +521,13 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
     {
       return false;
     }
-    // Format 1.1: a BVH take's points and orientations are its channels' forward kinematics;
+    // Format 1.1+: a BVH take's points and orientations are its channels' forward kinematics;
     // when recomputing them gives the same bits, they are not stored (the reader recomputes
-    // them).
+    // them). Only by the portable arithmetic: the libm one's bits depend on the machine.
     double scale = 1.0;
-    const bool derive =
-      compact && mocap::hdf5::IsBVHForwardKinematics(take, mocap::DefaultThreads(), scale);
+    const bool derive = compact &&
+      mocap::hdf5::IsBVHForwardKinematics(
+        take, mocap::bvh::SinCos::Portable, mocap::DefaultThreads(), scale);
     vtkAbstractArray* derivedOrientation =
       derive ? take->GetPointData()->GetAbstractArray(mocap::arrays::Orientation) : nullptr;
     // Points and point data: one chunk holds ChunkFrames whole frames.
@@ -534,7 +535,7 @@ bool vtkMocapHDF5Writer::WriteFile(vtkPolyData* take, vtkTable* analog, std::str
     {
       ArrayGroupWriter points(g, options, compact);
       if (!points.Write(take->GetPoints()->GetData(), 0, -1, error, h5::schema::Points,
-            derive ? h5::schema::BVHForwardKinematics : nullptr))
+            derive ? h5::schema::BVHForwardKinematicsPortable : nullptr))
       {
         return false;
       }

@@ -1,5 +1,5 @@
 """The take file read with h5py alone, as Documentation/HDF5Schema.md tells a reader to: the
-format 1.1 decimal-encoded BVH channels decode to the numbers of the BVH text, bit for bit
+format 1.1+ decimal-encoded BVH channels decode to the numbers of the BVH text, bit for bit
 (numpy parses the text itself here), the derived placeholders say what they are, and the
 1.0 layout's points are those the VTK reader gives."""
 import os
@@ -55,7 +55,7 @@ class PythonHDF5(unittest.TestCase):
     def test_compact_file(self):
         take, path = self.write(1)
         with h5py.File(path, "r") as f:
-            self.assertEqual(f.attrs["mocapvtk_format_version"].decode(), "1.1")
+            self.assertEqual(f.attrs["mocapvtk_format_version"].decode(), "1.2")
             t = f["takes"]["take"]
             self.assertEqual(t.attrs["frames"], 2752)
             motion = t["field_data"]["BVH:Motion"]
@@ -67,7 +67,7 @@ class PythonHDF5(unittest.TestCase):
             self.assertTrue(np.array_equal(decoded.view(np.uint64), text.view(np.uint64)))
             self.assertGreater(np.count_nonzero(np.signbit(decoded) & (decoded == 0)), 0)
             self.assertEqual(t["points"].shape, (0, 3))
-            self.assertEqual(t["points"].attrs["derived"].decode(), "bvh_forward_kinematics")
+            self.assertEqual(t["points"].attrs["derived"].decode(), "bvh_forward_kinematics_portable")
             self.assertEqual(t["points"].attrs["tuples"], 2752 * 38)
             self.assertEqual(t["point_data"]["Orientation"].shape, (0, 4))
             valid = t["point_data"]["Valid"][...].reshape(2752, 38)

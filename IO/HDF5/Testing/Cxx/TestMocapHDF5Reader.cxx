@@ -1,6 +1,7 @@
 // vtkMocapHDF5Reader on bad input: each kind gives one error that names the file and the
 // problem, an error code, empty outputs and no crash. Plus versions and caching.
 #include "MocapHDF5File.h"
+#include "MocapHDF5Kinematics.h"
 #include "MocapHDF5TestTakes.h"
 #include "MocapTestRead.h"
 #include "MocapTestSupport.h"
@@ -345,6 +346,20 @@ TEST(MocapHDF5Reader, RecoversAfterAnError)
 // Format 1.1 readers keep reading 1.0 files: a file written by the 1.0 writer (committed,
 // made from the committed 30-frame CMU 01_01 BVH by mocap-convert before format 1.1) reads
 // back as exactly the take the BVH reader makes of that BVH.
+// `bvhTake` (the BVH reader's) with its points and orientations as the kernel computed them
+// before 2026-12-24, with libm's sin and cos (mocap::bvh::SinCos::Libm): what the files of
+// formats 1.0 and 1.1 hold or recompute.
+vtkSmartPointer<vtkPolyData> WithLibmKinematics(vtkPolyData* bvhTake)
+{
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(bvhTake);
+  std::string error;
+  EXPECT_TRUE(mocap::hdf5::ComputeBVHForwardKinematics(
+    copy, 1.0, mocap::bvh::SinCos::Libm, 1, error))
+    << error;
+  return copy.Get();
+}
+
 TEST(MocapHDF5Reader, AFormat10FileIsRead)
 {
   const std::string data = MOCAP_HDF5_TEST_DATA;
@@ -367,10 +382,46 @@ TEST(MocapHDF5Reader, AFormat10FileIsRead)
   vtkPolyData* take = reader->GetOutput();
   EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(take), 30);
   EXPECT_EQ(vtkMocapTake::GetNumberOfJoints(take), 38);
-  // SourceFile names the file each reader read; everything else is the same, byte for byte.
+  // SourceFile names the file each reader read; everything else is the same, byte for byte,
+  // the points and orientations being those of the libm arithmetic the 1.0 writer stored.
   take->GetFieldData()->RemoveArray("SourceFile");
   bvh->GetOutput()->GetFieldData()->RemoveArray("SourceFile");
-  EXPECT_EQ(CompareTakes(take, bvh->GetOutput()), "");
+  EXPECT_EQ(CompareTakes(take, WithLibmKinematics(bvh->GetOutput())), "");
+}
+
+// A format 1.1 file written by the 1.1 writer (main fe817d4's mocap-convert of the committed
+// BVH): points and orientations derived by "bvh_forward_kinematics", which this reader
+// recomputes with libm's sin and cos: the same bits the 1.0 file stores, and every other array
+// the BVH reader's.
+TEST(MocapHDF5Reader, AFormat11FileIsRead)
+{
+  const std::string data = MOCAP_HDF5_TEST_DATA;
+  const std::string path = data + "/cmu-01_01-30-format-1.1.h5";
+  {
+    std::string version;
+    std::string error;
+    mocap::hdf5::Handle file = mocap::hdf5::OpenTakeFile(path, version, error);
+    ASSERT_TRUE(file.Valid()) << error;
+    EXPECT_EQ(version, "1.1");
+  }
+  vtkNew<vtkMocapHDF5Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
+  vtkNew<vtkMocapHDF5Reader> format10;
+  format10->SetFileName((data + "/cmu-01_01-30-format-1.0.h5").c_str());
+  format10->Update();
+  ASSERT_EQ(format10->GetErrorCode(), vtkErrorCode::NoError);
+  vtkNew<vtkMocapBVHReader> bvh;
+  bvh->SetFileName((data + "/cmu-01_01-30.bvh").c_str());
+  bvh->Update();
+  vtkPolyData* take = reader->GetOutput();
+  for (vtkPolyData* t : { take, format10->GetOutput(), bvh->GetOutput() })
+  {
+    t->GetFieldData()->RemoveArray("SourceFile");
+  }
+  EXPECT_EQ(CompareTakes(take, format10->GetOutput()), "");
+  EXPECT_EQ(CompareTakes(take, WithLibmKinematics(bvh->GetOutput())), "");
 }
 
 // A format 1.1 file whose points are recomputed from the BVH channels, damaged at random: a

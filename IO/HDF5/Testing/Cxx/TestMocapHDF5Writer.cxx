@@ -543,6 +543,7 @@ struct StoredDataset
   std::size_t Size = 0;
   std::string Derived;
   std::vector<std::int64_t> Exponents;
+  std::vector<H5Z_filter_t> Filters; // the dataset's filter pipeline, in order
 };
 
 StoredDataset Inspect(const std::string& file, const std::string& path)
@@ -558,6 +559,14 @@ StoredDataset Inspect(const std::string& file, const std::string& path)
   out.Columns = dims[1];
   out.Class = H5Tget_class(type.Get());
   out.Size = H5Tget_size(type.Get());
+  mocap::hdf5::Handle dcpl(H5Dget_create_plist(d.Get()));
+  for (int i = 0; i < H5Pget_nfilters(dcpl.Get()); ++i)
+  {
+    unsigned flags = 0;
+    std::size_t values = 0;
+    out.Filters.push_back(H5Pget_filter2(
+      dcpl.Get(), static_cast<unsigned>(i), &flags, &values, nullptr, 0, nullptr, nullptr));
+  }
   std::string error;
   if (mocap::hdf5::HasAttribute(d.Get(), "derived"))
   {
@@ -587,14 +596,14 @@ TEST(MocapHDF5Writer, ACompactBVHTakeStoresChannelsAndRecomputesThePoints)
   vtkSmartPointer<vtkPolyData> take = ReadSmallBVH();
   const std::string path = TemporaryFile("compact_bvh.h5");
   ASSERT_TRUE(Write(take, path));
-  EXPECT_EQ(Version(path), "1.1");
+  EXPECT_EQ(Version(path), "1.2");
   const StoredDataset points = Inspect(path, "/takes/take/points");
   EXPECT_EQ(points.Rows, 0u);
   EXPECT_EQ(points.Columns, 3u);
-  EXPECT_EQ(points.Derived, "bvh_forward_kinematics");
+  EXPECT_EQ(points.Derived, "bvh_forward_kinematics_portable");
   const StoredDataset orientation = Inspect(path, "/takes/take/point_data/Orientation");
   EXPECT_EQ(orientation.Rows, 0u);
-  EXPECT_EQ(orientation.Derived, "bvh_forward_kinematics");
+  EXPECT_EQ(orientation.Derived, "bvh_forward_kinematics_portable");
   const StoredDataset motion = Inspect(path, "/takes/take/field_data/BVH:Motion");
   EXPECT_EQ(motion.Rows, 30u);
   EXPECT_EQ(motion.Columns, 96u);
@@ -604,7 +613,23 @@ TEST(MocapHDF5Writer, ACompactBVHTakeStoresChannelsAndRecomputesThePoints)
   // 01_01 writes 4 decimals ("9.3722"); a column that is 0 in every frame needs none.
   EXPECT_EQ(motion.Exponents[0], 4);
   EXPECT_EQ(*std::max_element(motion.Exponents.begin(), motion.Exponents.end()), 4);
+  // Decimal datasets are not deflated by default (DecimalCompressionLevel 0), only checksummed.
+  EXPECT_EQ(motion.Filters, std::vector<H5Z_filter_t>{ H5Z_FILTER_FLETCHER32 });
   EXPECT_EQ(CompareTakes(Read(path)->GetOutput(), take), "");
+
+  // Deflated on request: smaller, and the same take back.
+  const std::string deflated = TemporaryFile("compact_bvh_deflated.h5");
+  {
+    vtkNew<vtkMocapHDF5Writer> writer;
+    writer->SetInputData(take);
+    writer->SetFileName(deflated.c_str());
+    writer->SetDecimalCompressionLevel(4);
+    ASSERT_EQ(writer->Write(), 1);
+  }
+  EXPECT_EQ(Inspect(deflated, "/takes/take/field_data/BVH:Motion").Filters,
+    (std::vector<H5Z_filter_t>{ H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE, H5Z_FILTER_FLETCHER32 }));
+  EXPECT_LT(std::filesystem::file_size(deflated), std::filesystem::file_size(path));
+  EXPECT_EQ(CompareTakes(Read(deflated)->GetOutput(), take), "");
 
   // The 1.0 layout of the same take is larger, and labelled 1.0.
   const std::string plain = TemporaryFile("plain_bvh.h5");
@@ -625,7 +650,7 @@ TEST(MocapHDF5Writer, ACompactBVHTakeInOtherUnitsKeepsItsScale)
   vtkSmartPointer<vtkPolyData> take = ReadSmallBVH("mm"); // cm in the file, x10
   const std::string path = TemporaryFile("compact_bvh_mm.h5");
   ASSERT_TRUE(Write(take, path));
-  EXPECT_EQ(Inspect(path, "/takes/take/points").Derived, "bvh_forward_kinematics");
+  EXPECT_EQ(Inspect(path, "/takes/take/points").Derived, "bvh_forward_kinematics_portable");
   EXPECT_EQ(CompareTakes(Read(path)->GetOutput(), take), "");
 }
 
