@@ -218,12 +218,12 @@ int main(int argc, char* argv[])
 
   const Variant variants[] = {
     { "1.0 layout (Compact 0), deflate 4, 1024 frames/chunk", 0, 4, 0, 1024 },
-    { "1.1 compact, decimals undeflated, 1024 frames/chunk (default)", 1, 4, 0, 1024 },
-    { "1.1 compact, decimals undeflated, 4096 frames/chunk", 1, 4, 0, 4096 },
-    { "1.1 compact, decimals deflate 1, 1024 frames/chunk", 1, 4, 1, 1024 },
-    { "1.1 compact, decimals deflate 4, 1024 frames/chunk (the default before 2026-12-24)", 1,
+    { "1.2 compact, decimals undeflated, 1024 frames/chunk (default)", 1, 4, 0, 1024 },
+    { "1.2 compact, decimals undeflated, 4096 frames/chunk", 1, 4, 0, 4096 },
+    { "1.2 compact, decimals deflate 1, 1024 frames/chunk", 1, 4, 1, 1024 },
+    { "1.2 compact, decimals deflate 4, 1024 frames/chunk (the default before 2026-12-24)", 1,
       4, 4, 1024 },
-    { "1.1 compact, decimals deflate 9, 1024 frames/chunk", 1, 4, 9, 1024 },
+    { "1.2 compact, decimals deflate 9, 1024 frames/chunk", 1, 4, 9, 1024 },
     { "nothing deflated (level 0: 1.0 layout, points stored), 1024 frames/chunk", 1, 0, 0,
       1024 },
   };
