@@ -32,7 +32,15 @@ constexpr std::size_t Lanes = 8;
 // multiply-add. The helpers are inlined into each copy so that they run on its registers.
 // Not in sanitizer builds: the loader runs the CPU check (an ifunc resolver) before the
 // sanitizer's runtime is set up.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define MOCAP_KERNEL_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define MOCAP_KERNEL_SANITIZED 1
+#endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(MOCAP_KERNEL_SANITIZED)
 #define MOCAP_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define MOCAP_KERNEL_CLONES
