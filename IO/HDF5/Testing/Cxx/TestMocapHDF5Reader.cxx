@@ -10,6 +10,7 @@
 #include "vtkMocapHDF5Writer.h"
 #include "vtkMocapTake.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -17,6 +18,7 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
@@ -360,33 +362,53 @@ vtkSmartPointer<vtkPolyData> WithLibmKinematics(vtkPolyData* bvhTake)
   return copy.Get();
 }
 
+// The take of a committed file of IO/HDF5/Testing/Data (a take file checked to be of format
+// `version`, or the BVH file with version ""), without its SourceFile (which names the file
+// each reader read); null, with a failure, otherwise.
+vtkSmartPointer<vtkPolyData> ReadCommitted(const std::string& name, const std::string& version)
+{
+  const std::string path = std::string(MOCAP_HDF5_TEST_DATA) + "/" + name;
+  std::string stored;
+  std::string error;
+  if (!version.empty() &&
+    (!mocap::hdf5::OpenTakeFile(path, stored, error).Valid() || stored != version))
+  {
+    ADD_FAILURE() << name << ": " << error << " version '" << stored << "'";
+    return nullptr;
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".bvh") == 0)
+  {
+    reader = vtkSmartPointer<vtkMocapBVHReader>::New();
+    vtkMocapBVHReader::SafeDownCast(reader)->SetFileName(path.c_str());
+  }
+  else
+  {
+    reader = vtkSmartPointer<vtkMocapHDF5Reader>::New();
+    vtkMocapHDF5Reader::SafeDownCast(reader)->SetFileName(path.c_str());
+  }
+  reader->Update();
+  auto* take = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (reader->GetErrorCode() != vtkErrorCode::NoError || !take)
+  {
+    ADD_FAILURE() << name << " does not read";
+    return nullptr;
+  }
+  take->GetFieldData()->RemoveArray("SourceFile");
+  return take;
+}
+
+// The 1.0 file stores the points and orientations of the libm arithmetic; every array is the
+// BVH reader's with those, byte for byte.
 TEST(MocapHDF5Reader, AFormat10FileIsRead)
 {
-  const std::string data = MOCAP_HDF5_TEST_DATA;
-  const std::string path = data + "/cmu-01_01-30-format-1.0.h5";
-  {
-    std::string version;
-    std::string error;
-    mocap::hdf5::Handle file = mocap::hdf5::OpenTakeFile(path, version, error);
-    ASSERT_TRUE(file.Valid()) << error;
-    EXPECT_EQ(version, "1.0");
-  }
-  vtkNew<vtkMocapHDF5Reader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ASSERT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
-  vtkNew<vtkMocapBVHReader> bvh;
-  bvh->SetFileName((data + "/cmu-01_01-30.bvh").c_str());
-  bvh->Update();
-  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(bvh->GetOutput()), 30);
-  vtkPolyData* take = reader->GetOutput();
+  vtkSmartPointer<vtkPolyData> take = ReadCommitted("cmu-01_01-30-format-1.0.h5", "1.0");
+  vtkSmartPointer<vtkPolyData> bvh = ReadCommitted("cmu-01_01-30.bvh", "");
+  ASSERT_TRUE(take && bvh);
+  ASSERT_EQ(vtkMocapTake::GetNumberOfFrames(bvh), 30);
   EXPECT_EQ(vtkMocapTake::GetNumberOfFrames(take), 30);
   EXPECT_EQ(vtkMocapTake::GetNumberOfJoints(take), 38);
-  // SourceFile names the file each reader read; everything else is the same, byte for byte,
-  // the points and orientations being those of the libm arithmetic the 1.0 writer stored.
-  take->GetFieldData()->RemoveArray("SourceFile");
-  bvh->GetOutput()->GetFieldData()->RemoveArray("SourceFile");
-  EXPECT_EQ(CompareTakes(take, WithLibmKinematics(bvh->GetOutput())), "");
+  EXPECT_EQ(CompareTakes(take, WithLibmKinematics(bvh)), "");
 }
 
 // A format 1.1 file written by the 1.1 writer (main fe817d4's mocap-convert of the committed
@@ -395,33 +417,12 @@ TEST(MocapHDF5Reader, AFormat10FileIsRead)
 // the BVH reader's.
 TEST(MocapHDF5Reader, AFormat11FileIsRead)
 {
-  const std::string data = MOCAP_HDF5_TEST_DATA;
-  const std::string path = data + "/cmu-01_01-30-format-1.1.h5";
-  {
-    std::string version;
-    std::string error;
-    mocap::hdf5::Handle file = mocap::hdf5::OpenTakeFile(path, version, error);
-    ASSERT_TRUE(file.Valid()) << error;
-    EXPECT_EQ(version, "1.1");
-  }
-  vtkNew<vtkMocapHDF5Reader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ASSERT_EQ(reader->GetErrorCode(), vtkErrorCode::NoError);
-  vtkNew<vtkMocapHDF5Reader> format10;
-  format10->SetFileName((data + "/cmu-01_01-30-format-1.0.h5").c_str());
-  format10->Update();
-  ASSERT_EQ(format10->GetErrorCode(), vtkErrorCode::NoError);
-  vtkNew<vtkMocapBVHReader> bvh;
-  bvh->SetFileName((data + "/cmu-01_01-30.bvh").c_str());
-  bvh->Update();
-  vtkPolyData* take = reader->GetOutput();
-  for (vtkPolyData* t : { take, format10->GetOutput(), bvh->GetOutput() })
-  {
-    t->GetFieldData()->RemoveArray("SourceFile");
-  }
-  EXPECT_EQ(CompareTakes(take, format10->GetOutput()), "");
-  EXPECT_EQ(CompareTakes(take, WithLibmKinematics(bvh->GetOutput())), "");
+  vtkSmartPointer<vtkPolyData> take = ReadCommitted("cmu-01_01-30-format-1.1.h5", "1.1");
+  vtkSmartPointer<vtkPolyData> format10 = ReadCommitted("cmu-01_01-30-format-1.0.h5", "1.0");
+  vtkSmartPointer<vtkPolyData> bvh = ReadCommitted("cmu-01_01-30.bvh", "");
+  ASSERT_TRUE(take && format10 && bvh);
+  EXPECT_EQ(CompareTakes(take, format10), "");
+  EXPECT_EQ(CompareTakes(take, WithLibmKinematics(bvh)), "");
 }
 
 // A format 1.1 file whose points are recomputed from the BVH channels, damaged at random: a
