@@ -150,6 +150,29 @@ bool SameTake(vtkPolyData* a, vtkPolyData* b)
   return true;
 }
 
+// One row of the table: `read` and the BVH reader timed alternately, `runs` times each, their
+// medians and ratios after `label` and the row's other `columns`.
+template <typename F>
+void PrintAgainstBVH(const char* label, const char* columns, F&& read, const std::string& bvh,
+  int runs)
+{
+  std::vector<double> readWall, readCpu, bvhWall, bvhCpu;
+  for (int r = 0; r < runs; ++r)
+  {
+    const Times h = Time(read);
+    const Times b = Time([&] { ReadBVH(bvh); });
+    readWall.push_back(h.Wall);
+    readCpu.push_back(h.Cpu);
+    bvhWall.push_back(b.Wall);
+    bvhCpu.push_back(b.Cpu);
+  }
+  const double rw = Median(readWall), rc = Median(readCpu);
+  const double bw = Median(bvhWall), bc = Median(bvhCpu);
+  std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2fx | %.2fx |\n", label, columns, rw, rc,
+    bw, bc, bw / rw, bc / rc);
+  std::fflush(stdout);
+}
+
 struct Variant
 {
   const char* Label;
@@ -263,37 +286,13 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "%s: the take read back differs from the BVH take\n", v.Label);
       return 1;
     }
-    std::vector<double> readWall, readCpu, bvhWall, bvhCpu;
-    for (int r = 0; r < runs; ++r)
-    {
-      const Times h = Time([&] { ReadH5(file); });
-      const Times b = Time([&] { ReadBVH(bvh); });
-      readWall.push_back(h.Wall);
-      readCpu.push_back(h.Cpu);
-      bvhWall.push_back(b.Wall);
-      bvhCpu.push_back(b.Cpu);
-    }
     const double size = static_cast<double>(std::filesystem::file_size(file));
-    const double rw = Median(readWall), rc = Median(readCpu);
-    const double bw = Median(bvhWall), bc = Median(bvhCpu);
-    std::printf("| %s | %.1f | %.3f | %.2f | %.3f | %.3f | %.3f | %.3f | %.2fx | %.2fx |\n",
-      v.Label, size / 1e6, size / bvhSize, Median(write), rw, rc, bw, bc, bw / rw, bc / rc);
-    std::fflush(stdout);
+    char columns[128];
+    std::snprintf(columns, sizeof columns, "%.1f | %.3f | %.2f", size / 1e6, size / bvhSize,
+      Median(write));
+    PrintAgainstBVH(v.Label, columns, [&] { ReadH5(file); }, bvh, runs);
   }
-  std::vector<double> floorWall, floorCpu, bvhWall, bvhCpu;
-  for (int r = 0; r < runs; ++r)
-  {
-    const Times f = Time([&] { AllocateAndFill(take); });
-    const Times b = Time([&] { ReadBVH(bvh); });
-    floorWall.push_back(f.Wall);
-    floorCpu.push_back(f.Cpu);
-    bvhWall.push_back(b.Wall);
-    bvhCpu.push_back(b.Cpu);
-  }
-  const double fw = Median(floorWall), fc = Median(floorCpu);
-  const double bw = Median(bvhWall), bc = Median(bvhCpu);
-  std::printf("| floor: allocate and write the take's arrays, read nothing | | | | %.3f | %.3f "
-              "| %.3f | %.3f | %.2fx | %.2fx |\n",
-    fw, fc, bw, bc, bw / fw, bc / fc);
+  PrintAgainstBVH("floor: allocate and write the take's arrays, read nothing", " | |",
+    [&] { AllocateAndFill(take); }, bvh, runs);
   return 0;
 }
