@@ -45,17 +45,17 @@ constexpr std::size_t Lanes = 8;
 #else
 #define MOCAP_KERNEL_CLONES
 #endif
-#define Inline inline __attribute__((always_inline))
+#define MOCAP_KERNEL_INLINE inline __attribute__((always_inline))
 constexpr std::uint64_t SignBit = std::uint64_t(1) << 63;
 
-Inline std::uint64_t Bits(double value)
+MOCAP_KERNEL_INLINE std::uint64_t Bits(double value)
 {
   std::uint64_t bits;
   std::memcpy(&bits, &value, sizeof bits);
   return bits;
 }
 
-Inline double FromBits(std::uint64_t bits)
+MOCAP_KERNEL_INLINE double FromBits(std::uint64_t bits)
 {
   double value;
   std::memcpy(&value, &bits, sizeof value);
@@ -72,7 +72,7 @@ struct Vectors
   double X[Lanes], Y[Lanes], Z[Lanes];
 };
 
-Inline void SetIdentity(Quaternions& q)
+MOCAP_KERNEL_INLINE void SetIdentity(Quaternions& q)
 {
   for (std::size_t k = 0; k < Lanes; ++k)
   {
@@ -86,7 +86,7 @@ Inline void SetIdentity(Quaternions& q)
 // r = a * b, in the order of Eigen's SSE2 quat_product for double (Geometry_SIMD.h):
 // xy = (w*b.xy + y*b.zw) -/+ swap(z*b.xy - x*b.zw), zw = (w*b.zw - y*b.xy) +/- swap(z*b.zw +
 // x*b.xy). `r` may be `a` or `b`.
-Inline void Multiply(const Quaternions& a, const Quaternions& b, Quaternions& r)
+MOCAP_KERNEL_INLINE void Multiply(const Quaternions& a, const Quaternions& b, Quaternions& r)
 {
   for (std::size_t k = 0; k < Lanes; ++k)
   {
@@ -104,7 +104,8 @@ Inline void Multiply(const Quaternions& a, const Quaternions& b, Quaternions& r)
 }
 
 // to = from + q * v (Eigen's _transformVector: uv = q.vec x v; uv += uv; v + w*uv + q.vec x uv).
-Inline void MoveBy(const Vectors& from, const Quaternions& q, const Vectors& v, Vectors& to)
+MOCAP_KERNEL_INLINE void MoveBy(const Vectors& from, const Quaternions& q, const Vectors& v,
+                                Vectors& to)
 {
   for (std::size_t k = 0; k < Lanes; ++k)
   {
@@ -128,7 +129,8 @@ Inline void MoveBy(const Vectors& from, const Quaternions& q, const Vectors& v, 
 // Writes q normalised (Eigen's normalized(): the squared norm summed as SSE2 pairs, (x² + z²)
 // + (y² + w²), each coefficient divided by its square root unless it is 0) with w >= 0, as w,
 // x, y, z, for `count` frames of one joint.
-Inline void StoreOrientations(const Quaternions& q, std::size_t count, std::size_t stride, double* out)
+MOCAP_KERNEL_INLINE void StoreOrientations(const Quaternions& q, std::size_t count,
+                                           std::size_t stride, double* out)
 {
   double w[Lanes], x[Lanes], y[Lanes], z[Lanes];
   for (std::size_t k = 0; k < Lanes; ++k)
@@ -155,7 +157,8 @@ Inline void StoreOrientations(const Quaternions& q, std::size_t count, std::size
   }
 }
 
-Inline void StorePositions(const Vectors& p, std::size_t count, std::size_t stride, double* out)
+MOCAP_KERNEL_INLINE void StorePositions(const Vectors& p, std::size_t count, std::size_t stride,
+                                        double* out)
 {
   for (std::size_t k = 0; k < count; ++k)
   {
@@ -188,7 +191,7 @@ double ReduceHalfAngle(double half)
 // rounding leaves q mod 4 in the low bits of `shifted`) and r = half - 90 q exact (|r| <= 45 +
 // a rounding, a multiple of half's ulp no larger than half); then the polynomials of r in
 // radians, swapped and negated by quadrant.
-Inline void ReducedCosSin(double half, double& cosine, double& sine)
+MOCAP_KERNEL_INLINE void ReducedCosSin(double half, double& cosine, double& sine)
 {
   constexpr double Round = 0x1.8p52;
   const double shifted = half * (1.0 / 90.0) + Round;
@@ -210,7 +213,7 @@ Inline void ReducedCosSin(double half, double& cosine, double& sine)
 }
 
 // HalfAngleCosSin for a block of frames.
-Inline void PortableHalfAngles(const double* degrees, double* cosine, double* sine)
+MOCAP_KERNEL_INLINE void PortableHalfAngles(const double* degrees, double* cosine, double* sine)
 {
   double half[Lanes];
   bool large = false;
@@ -268,9 +271,9 @@ private:
   std::vector<unsigned char> Known; // not vector<bool>: a byte each is faster
 };
 
-MOCAP_KERNEL_CLONES void FrameRange(const Document& doc, const double* motion,
-  std::size_t begin, std::size_t end, double lengthScale, double* positions,
-  double* orientations, SinCos sinCos)
+MOCAP_KERNEL_CLONES void FrameRange(const Document& doc, const double* motion, std::size_t begin,
+                                    std::size_t end, double lengthScale, double* positions,
+                                    double* orientations, SinCos sinCos)
 {
   const std::size_t joints = doc.Joints.size();
   const std::size_t channels = static_cast<std::size_t>(doc.ChannelCount);
@@ -375,12 +378,10 @@ void ForwardKinematics(const Document& doc, const double* motion, std::size_t fr
 {
   // Below about a thousand frames a second thread costs more than it saves.
   threads = std::max(1, std::min<int>(threads, static_cast<int>(frames / 1024) + 1));
-  ParallelRanges(frames, threads,
-                 [&](int, std::size_t begin, std::size_t end)
-                 {
-                   FrameRange(doc, motion, begin, end, lengthScale, positions, orientations,
-                              sinCos);
-                 });
+  ParallelRanges(
+    frames, threads,
+    [&](int, std::size_t begin, std::size_t end)
+    { FrameRange(doc, motion, begin, end, lengthScale, positions, orientations, sinCos); });
 }
 } // namespace bvh
 } // namespace mocap

@@ -49,8 +49,9 @@ MOCAPVTKIOBVH_EXPORT void HalfAngleCosSin(double degrees, double& cosine, double
  * are multiplied by `lengthScale`. Work is split across `threads` threads by frame.
  */
 MOCAPVTKIOBVH_EXPORT void ForwardKinematics(const Document& doc, const double* motion,
-  std::size_t frames, double lengthScale, double* positions, double* orientations, int threads,
-  SinCos sinCos = SinCos::Portable);
+                                            std::size_t frames, double lengthScale,
+                                            double* positions, double* orientations, int threads,
+                                            SinCos sinCos = SinCos::Portable);
 } // namespace bvh
 } // namespace mocap
 

@@ -43,7 +43,7 @@ struct Kinematics
 
 // Parse `path` and run the kernel with `threads` threads and a length scale of `scale`.
 Kinematics Compute(const std::string& path, int threads, double scale = 1.0,
-  mocap::bvh::SinCos sinCos = mocap::bvh::SinCos::Portable)
+                   mocap::bvh::SinCos sinCos = mocap::bvh::SinCos::Portable)
 {
   Kinematics k;
   mocap::MappedFile mapped;
@@ -71,12 +71,12 @@ Kinematics Compute(const std::string& path, int threads, double scale = 1.0,
   k.Positions.resize(k.Frames * k.Joints * 3);
   k.Orientations.resize(k.Frames * k.Joints * 4);
   mocap::bvh::ForwardKinematics(doc, motion.data(), k.Frames, scale, k.Positions.data(),
-    k.Orientations.data(), threads, sinCos);
+                                k.Orientations.data(), threads, sinCos);
   return k;
 }
 
 void ExpectPinned(const std::string& path, std::uint64_t positions, std::uint64_t orientations,
-  mocap::bvh::SinCos sinCos = mocap::bvh::SinCos::Portable)
+                  mocap::bvh::SinCos sinCos = mocap::bvh::SinCos::Portable)
 {
   for (int threads : { 1, 2, 3 })
   {
@@ -132,8 +132,8 @@ TEST(TestMocapBVHKinematics, LibmArithmeticIsPinnedBitForBit)
   EXPECT_EQ(Fnv1a(k.Positions), 13467206262748732175ull);
   EXPECT_EQ(Fnv1a(k.Orientations), 3130468551793947657ull);
   MOCAP_CORPUS_FILE_OR_SKIP(mocapbank, "bvh-python/test_mocapbank.bvh");
-  ExpectPinned(
-    mocapbank, 4427674697119310693ull, 10795044121338757381ull, mocap::bvh::SinCos::Libm);
+  ExpectPinned(mocapbank, 4427674697119310693ull, 10795044121338757381ull,
+               mocap::bvh::SinCos::Libm);
   MOCAP_CORPUS_FILE_OR_SKIP(example, "bvhio/example.bvh");
   ExpectPinned(example, 3383589961665785649ull, 17921809110869496906ull, mocap::bvh::SinCos::Libm);
   MOCAP_CORPUS_FILE_OR_SKIP(simple, "bvh_anim/test_simple.bvh");
@@ -179,10 +179,18 @@ TEST(TestMocapBVHKinematics, HalfAngleCosSinIsWithinTwoUlp)
     double degrees = 0.0;
     switch (i % 4)
     {
-      case 0: degrees = std::round(360.0 * uniform(random) * 1e4) / 1e4; break;
-      case 1: degrees = 720.0 * uniform(random); break;
-      case 2: degrees = 1e-6 * uniform(random); break;
-      default: degrees = 1e7 * uniform(random); break;
+      case 0:
+        degrees = std::round(360.0 * uniform(random) * 1e4) / 1e4;
+        break;
+      case 1:
+        degrees = 720.0 * uniform(random);
+        break;
+      case 2:
+        degrees = 1e-6 * uniform(random);
+        break;
+      default:
+        degrees = 1e7 * uniform(random);
+        break;
     }
     double c = 0.0, s = 0.0;
     mocap::bvh::HalfAngleCosSin(degrees, c, s);
@@ -194,9 +202,16 @@ TEST(TestMocapBVHKinematics, HalfAngleCosSinIsWithinTwoUlp)
     const long double radians = (half - 90.0L * turns) * (pi / 180.0L);
     const long double cosR = std::cos(radians), sinR = std::sin(radians);
     const int quadrant = static_cast<int>(std::fmod(turns, 4.0L) + 4.0L) % 4;
-    const long double trueCos = quadrant == 0 ? cosR : quadrant == 1 ? -sinR : quadrant == 2 ? -cosR : sinR;
-    const long double trueSin = quadrant == 0 ? sinR : quadrant == 1 ? cosR : quadrant == 2 ? -sinR : -cosR;
-    auto ulps = [](double value, long double truth) {
+    const long double trueCos = quadrant == 0 ? cosR
+      : quadrant == 1                         ? -sinR
+      : quadrant == 2                         ? -cosR
+                                              : sinR;
+    const long double trueSin = quadrant == 0 ? sinR
+      : quadrant == 1                         ? cosR
+      : quadrant == 2                         ? -sinR
+                                              : -cosR;
+    auto ulps = [](double value, long double truth)
+    {
       const double t = static_cast<double>(truth);
       const double ulp = std::nextafter(std::abs(t), INFINITY) - std::abs(t);
       return static_cast<double>(std::abs(static_cast<long double>(value) - truth) / ulp);
@@ -226,9 +241,9 @@ namespace
 {
 // The kernel's arithmetic in its plain form, one frame and one joint at a time with Eigen's
 // quaternions: what the blocked kernel must reproduce bit for bit.
-void ReferenceKinematics(const mocap::bvh::Document& doc, const double* motion,
-  std::size_t frames, double lengthScale, double* positions, double* orientations,
-  mocap::bvh::SinCos sinCos)
+void ReferenceKinematics(const mocap::bvh::Document& doc, const double* motion, std::size_t frames,
+                         double lengthScale, double* positions, double* orientations,
+                         mocap::bvh::SinCos sinCos)
 {
   const std::size_t joints = doc.Joints.size();
   std::vector<Eigen::Quaterniond> rotation(joints);
@@ -302,10 +317,10 @@ void ReferenceKinematics(const mocap::bvh::Document& doc, const double* motion,
 TEST(TestMocapBVHKinematics, EqualsThePlainQuaternionArithmeticBitForBit)
 {
   std::mt19937_64 random(20261224);
-  const mocap::bvh::Channel all[] = { mocap::bvh::Channel::Xposition,
-    mocap::bvh::Channel::Yposition, mocap::bvh::Channel::Zposition,
-    mocap::bvh::Channel::Xrotation, mocap::bvh::Channel::Yrotation,
-    mocap::bvh::Channel::Zrotation };
+  const mocap::bvh::Channel all[] = {
+    mocap::bvh::Channel::Xposition, mocap::bvh::Channel::Yposition, mocap::bvh::Channel::Zposition,
+    mocap::bvh::Channel::Xrotation, mocap::bvh::Channel::Yrotation, mocap::bvh::Channel::Zrotation
+  };
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   for (int trial = 0; trial < 40; ++trial)
   {
@@ -336,31 +351,35 @@ TEST(TestMocapBVHKinematics, EqualsThePlainQuaternionArithmeticBitForBit)
       const unsigned kind = random() % 8;
       const bool hold = i >= static_cast<std::size_t>(doc.ChannelCount) && kind == 0;
       motion[i] = hold ? motion[i - doc.ChannelCount]
-        : kind == 1   ? 0.0
-        : kind == 2   ? -0.0
-        : kind == 3   ? 720.0 * uniform(random)
-        : kind == 4   ? 1e-9 * uniform(random)
-        : kind == 5   ? 180.0
-                      : 180.0 * uniform(random);
+        : kind == 1    ? 0.0
+        : kind == 2    ? -0.0
+        : kind == 3    ? 720.0 * uniform(random)
+        : kind == 4    ? 1e-9 * uniform(random)
+        : kind == 5    ? 180.0
+                       : 180.0 * uniform(random);
     }
     const double scale = trial % 3 == 0 ? 1.0 : 100.0 * std::abs(uniform(random));
     for (auto sinCos : { mocap::bvh::SinCos::Portable, mocap::bvh::SinCos::Libm })
     {
-    std::vector<double> expectedPositions(frames * joints * 3), expectedOrientations(frames * joints * 4);
-    ReferenceKinematics(doc, motion.data(), frames, scale, expectedPositions.data(),
-      expectedOrientations.data(), sinCos);
-    for (int threads : { 1, 2, 3 })
-    {
-      std::vector<double> positions(expectedPositions.size()), orientations(expectedOrientations.size());
-      mocap::bvh::ForwardKinematics(doc, motion.data(), frames, scale, positions.data(),
-        orientations.data(), threads, sinCos);
-      ASSERT_EQ(0, std::memcmp(positions.data(), expectedPositions.data(),
-        positions.size() * sizeof(double)))
-        << "trial " << trial << ", " << threads << " threads: positions";
-      ASSERT_EQ(0, std::memcmp(orientations.data(), expectedOrientations.data(),
-        orientations.size() * sizeof(double)))
-        << "trial " << trial << ", " << threads << " threads: orientations";
-    }
+      std::vector<double> expectedPositions(frames * joints * 3),
+        expectedOrientations(frames * joints * 4);
+      ReferenceKinematics(doc, motion.data(), frames, scale, expectedPositions.data(),
+                          expectedOrientations.data(), sinCos);
+      for (int threads : { 1, 2, 3 })
+      {
+        std::vector<double> positions(expectedPositions.size()),
+          orientations(expectedOrientations.size());
+        mocap::bvh::ForwardKinematics(doc, motion.data(), frames, scale, positions.data(),
+                                      orientations.data(), threads, sinCos);
+        ASSERT_EQ(0,
+                  std::memcmp(positions.data(), expectedPositions.data(),
+                              positions.size() * sizeof(double)))
+          << "trial " << trial << ", " << threads << " threads: positions";
+        ASSERT_EQ(0,
+                  std::memcmp(orientations.data(), expectedOrientations.data(),
+                              orientations.size() * sizeof(double)))
+          << "trial " << trial << ", " << threads << " threads: orientations";
+      }
     }
   }
 }
