@@ -14,7 +14,8 @@ set(nowrap_classes
 
 set(nowrap_headers
   MocapQuaternion.h
-  MocapTakeArrays.h)
+  MocapTakeArrays.h
+  MocapTargetClones.h)
 
 vtk_module_add_module(MocapVTK::CommonCore
   CLASSES ${classes}

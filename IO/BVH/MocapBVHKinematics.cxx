@@ -1,6 +1,7 @@
 #include "MocapBVHKinematics.h"
 
 #include "MocapParallel.h"
+#include "MocapTargetClones.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,25 +27,10 @@ namespace
 // hashes and against the plain Eigen formulation.
 constexpr std::size_t Lanes = 8;
 
-// FrameRange is compiled twice, for AVX2 and for the x86-64 baseline (SSE2), and the loader
-// picks one by CPU (GCC's target_clones): AVX2 runs the kernel about 1.6 times faster. Both
-// give the same bits, since every lane does the same IEEE operations with no fused
-// multiply-add. The helpers are inlined into each copy so that they run on its registers.
-// Not in sanitizer builds: the loader runs the CPU check (an ifunc resolver) before the
-// sanitizer's runtime is set up.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-#define MOCAP_KERNEL_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define MOCAP_KERNEL_SANITIZED 1
-#endif
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(MOCAP_KERNEL_SANITIZED)
-#define MOCAP_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MOCAP_KERNEL_CLONES
-#endif
+// FrameRange is compiled for AVX2 and for the baseline (MocapTargetClones.h): AVX2 runs the
+// kernel about 1.6 times faster, with the same bits, since every lane does the same IEEE
+// operations with no fused multiply-add. The helpers are inlined into each copy so that they
+// run on its registers.
 #define MOCAP_KERNEL_INLINE inline __attribute__((always_inline))
 constexpr std::uint64_t SignBit = std::uint64_t(1) << 63;
 
@@ -271,7 +257,7 @@ private:
   std::vector<unsigned char> Known; // not vector<bool>: a byte each is faster
 };
 
-MOCAP_KERNEL_CLONES void FrameRange(const Document& doc, const double* motion, std::size_t begin,
+MOCAP_TARGET_CLONES void FrameRange(const Document& doc, const double* motion, std::size_t begin,
                                     std::size_t end, double lengthScale, double* positions,
                                     double* orientations, SinCos sinCos)
 {

@@ -3,6 +3,7 @@
 #include "MocapAtomicFile.h"
 
 #include "MocapParallel.h"
+#include "MocapTargetClones.h"
 
 #include "vtkType.h"
 
@@ -207,21 +208,30 @@ bool ReadStrings(hid_t fileType, std::size_t count, std::vector<std::string>& ou
 constexpr std::uint64_t ParallelFilterBytes = 8u << 20;
 
 // HDF5's H5_checksum_fletcher32 (H5checksum.c): 16-bit big-endian words, folded every 360.
-std::uint32_t Fletcher32(const unsigned char* data, std::size_t bytes)
+// Within a block the word-by-word sums (sum1 += w; sum2 += sum1) are taken in closed form,
+// sum1 + S and sum2 + n sum1 + sum of (n - i) w_i, the same integers (mod 2^32, as HDF5's
+// uint32 arithmetic) without the chain of dependent additions, so that the loop runs on vector
+// registers (AVX2 where the CPU has it): it checks every chunk a take file is read from.
+MOCAP_TARGET_CLONES std::uint32_t Fletcher32(const unsigned char* data, std::size_t bytes)
 {
   std::size_t words = bytes / 2;
   std::uint32_t sum1 = 0;
   std::uint32_t sum2 = 0;
   while (words)
   {
-    std::size_t block = words > 360 ? 360 : words;
+    const std::uint32_t block = static_cast<std::uint32_t>(words > 360 ? 360 : words);
     words -= block;
-    do
+    std::uint32_t plain = 0;
+    std::uint32_t weighted = 0;
+    for (std::uint32_t i = 0; i < block; ++i)
     {
-      sum1 += static_cast<std::uint32_t>((data[0] << 8) | data[1]);
-      data += 2;
-      sum2 += sum1;
-    } while (--block);
+      const std::uint32_t word = (static_cast<std::uint32_t>(data[2 * i]) << 8) | data[2 * i + 1];
+      plain += word;
+      weighted += (block - i) * word;
+    }
+    data += 2 * static_cast<std::size_t>(block);
+    sum2 += block * sum1 + weighted;
+    sum1 += plain;
     sum1 = (sum1 & 0xffff) + (sum1 >> 16);
     sum2 = (sum2 & 0xffff) + (sum2 >> 16);
   }

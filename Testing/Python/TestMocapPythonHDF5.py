@@ -84,6 +84,42 @@ class PythonHDF5(unittest.TestCase):
             names = [s.decode() for s in t["field_data"]["JointNames"][:, 0]]
             self.assertEqual(names[0], "Hips")
 
+    def test_large_file_chunks_pass_hdf5s_own_checks(self):
+        """Datasets of 8 MiB or more are filtered and checksummed by the writer itself, on all
+        cores (and read back by the reader's own chunk decoder): here HDF5, under h5py, inflates
+        them and verifies their Fletcher-32 sums, and gets the VTK reader's numbers."""
+        lines = open(SAMPLE).read().split("\n")
+        motion = lines.index("MOTION")
+        rows = [line for line in lines[motion + 3:] if line.strip()]
+        rows = (rows * 4)[:10000]  # 10,000 frames: points 9.1 MB, orientations 12.2 MB
+        folder = tempfile.mkdtemp(prefix="mocap-h5py-", dir=os.environ.get("MOCAP_TEMP_DIR"))
+        bvh = os.path.join(folder, "long.bvh")
+        with open(bvh, "w") as out:
+            out.write("\n".join(lines[:motion + 1] + ["Frames: %d" % len(rows)]
+                                + [lines[motion + 2]] + rows) + "\n")
+        reader = mocapvtk.vtkMocapBVHReader()
+        reader.SetFileName(bvh)
+        reader.Update()
+        path = os.path.join(folder, "long.h5")
+        writer = mocapvtk.vtkMocapHDF5Writer()
+        writer.SetInputData(reader.GetOutput())
+        writer.SetFileName(path)
+        writer.SetCompact(0)
+        self.assertEqual(writer.Write(), 1)
+        with h5py.File(path, "r") as f:
+            t = f["takes"]["take"]
+            self.assertTrue(t["points"].fletcher32)
+            self.assertGreaterEqual(t["points"].id.get_storage_size(), 1 << 20)
+            xyz = t["points"][...]
+            wxyz = t["point_data"]["Orientation"][...]
+        take = reader.GetOutput()
+        self.assertEqual(xyz.shape, (10000 * 38, 3))
+        self.assertTrue(np.array_equal(
+            xyz.view(np.uint64), vtk_to_numpy(take.GetPoints().GetData()).view(np.uint64)))
+        self.assertTrue(np.array_equal(
+            wxyz.view(np.uint64),
+            vtk_to_numpy(take.GetPointData().GetArray("Orientation")).view(np.uint64)))
+
 
 if __name__ == "__main__":
     unittest.main()
