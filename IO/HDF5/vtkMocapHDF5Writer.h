@@ -31,8 +31,8 @@
  *   back bit for bit (the reader recomputes them). 0 writes format 1.0's layout (every array
  *   as it is in memory; version "1.0", read by 1.0 readers). CompressionLevel 0 implies 0.
  * - DecimalCompressionLevel: deflate level 0-9 of the compact storage's decimal-encoded
- *   arrays, default 0 (stored undeflated: a BVH take's file is then about half its text and
- *   reads several times faster than deflated; HDF5Schema.md, "Performance").
+ *   arrays, default 0 (stored undeflated: a BVH take's file is then about half its text, and
+ *   reads in about half the time it takes deflated; HDF5Schema.md, "Performance").
  */
 #ifndef vtkMocapHDF5Writer_h
 #define vtkMocapHDF5Writer_h
