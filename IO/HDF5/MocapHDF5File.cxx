@@ -205,7 +205,7 @@ bool ReadStrings(hid_t fileType, std::size_t count, std::vector<std::string>& ou
 // H5Dwrite_chunk: HDF5 1.10 runs its filters on one thread, and deflate was 70% of writing a
 // take. The bytes are exactly what HDF5's own pipeline (shuffle, deflate, Fletcher-32, in the
 // order DatasetCreationList sets them) would store, so any HDF5 reader reads them.
-constexpr std::uint64_t ParallelFilterBytes = 8u << 20;
+constexpr std::uint64_t ParallelFilterBytes = 1u << 20;
 
 // HDF5's H5_checksum_fletcher32 (H5checksum.c): 16-bit big-endian words, folded every 360.
 // Within a block the word-by-word sums (sum1 += w; sum2 += sum1) are taken in closed form,
@@ -796,6 +796,60 @@ inline bool ExactAt(double v, int k, double& q)
   return q / DecimalPowers[k] == v;
 }
 
+// |s| stays below 2^53 for a good file (q below 2^52).
+constexpr std::uint64_t DecimalSumBound = std::uint64_t(1) << 53;
+
+// One row of a decimal dataset: the running sums advance by the row's differences and each
+// becomes its double, s / 2 / 10^k, or -0.0 for the sign-of-zero code s = 1. Branch-free so
+// that the compiler runs it on vector registers: s / 2 goes to a double exactly in two halves
+// (high and low 32 bits, each by the magic-number trick, summed exactly since |s / 2| < 2^52).
+// Returns nonzero when a sum leaves the encoding (a damaged file).
+template <typename T>
+inline __attribute__((always_inline)) std::uint64_t DecodeDecimalRowBody(
+  const T* __restrict from, std::size_t width, std::uint64_t* __restrict running,
+  const double* __restrict scale, double* __restrict to)
+{
+  std::uint64_t bad = 0;
+  for (std::size_t c = 0; c < width; ++c)
+  {
+    const std::uint64_t u = running[c] + static_cast<std::uint64_t>(static_cast<std::int64_t>(from[c]));
+    running[c] = u;
+    const std::uint64_t odd = u & 1;
+    // Odd sums other than 1, and sums of 2^53 or more either way, are not the encoder's.
+    bad |= (odd & static_cast<std::uint64_t>(u != 1)) |
+      static_cast<std::uint64_t>(u + (DecimalSumBound - 1) > 2 * DecimalSumBound - 2);
+    const std::int64_t half = static_cast<std::int64_t>(u) >> 1; // s / 2 for even s
+    const std::uint64_t high = static_cast<std::uint64_t>(half >> 32);
+    const std::uint64_t low = static_cast<std::uint64_t>(half) & 0xffffffffu;
+    double highValue, lowValue;
+    const std::uint64_t highBits = 0x4338000000000000u + high; // 1.5 * 2^52 + high
+    const std::uint64_t lowBits = 0x4330000000000000u | low;   // 2^52 + low
+    std::memcpy(&highValue, &highBits, sizeof highValue);
+    std::memcpy(&lowValue, &lowBits, sizeof lowValue);
+    const double value =
+      ((highValue - 0x1.8p52) * 4294967296.0 + (lowValue - 0x1p52)) / scale[c];
+    // odd ? -0.0 : value, as bits (a select the compiler keeps branch-free).
+    std::uint64_t valueBits;
+    std::memcpy(&valueBits, &value, sizeof valueBits);
+    const std::uint64_t negativeZero = std::uint64_t(1) << 63;
+    valueBits = (valueBits & (odd - 1)) | (negativeZero & (0 - odd));
+    std::memcpy(to + c, &valueBits, sizeof valueBits);
+  }
+  return bad;
+}
+
+MOCAP_TARGET_CLONES std::uint64_t DecodeDecimalRow(const std::int32_t* from, std::size_t width,
+  std::uint64_t* running, const double* scale, double* to)
+{
+  return DecodeDecimalRowBody(from, width, running, scale, to);
+}
+
+MOCAP_TARGET_CLONES std::uint64_t DecodeDecimalRow(const std::int64_t* from, std::size_t width,
+  std::uint64_t* running, const double* scale, double* to)
+{
+  return DecodeDecimalRowBody(from, width, running, scale, to);
+}
+
 template <typename T>
 bool DecodeDecimalT(const T* deltas, std::uint64_t rows, std::uint64_t columns,
   const std::vector<std::int64_t>& exponents, double* out, int threads, std::string& error)
@@ -822,7 +876,6 @@ bool DecodeDecimalT(const T* deltas, std::uint64_t rows, std::uint64_t columns,
     threads = 1;
   }
   std::atomic<bool> bad(false);
-  constexpr std::int64_t Bound = std::int64_t(1) << 53;
   ParallelRanges(columns, threads,
     [&](int, std::size_t begin, std::size_t end)
     {
@@ -833,31 +886,15 @@ bool DecodeDecimalT(const T* deltas, std::uint64_t rows, std::uint64_t columns,
       {
         scale[c] = DecimalPowers[exponents[begin + c]];
       }
+      std::uint64_t damaged = 0;
       for (std::uint64_t r = 0; r < rows; ++r)
       {
-        const T* from = deltas + r * columns + begin;
-        double* to = out + r * columns + begin;
-        for (std::size_t c = 0; c < width; ++c)
-        {
-          running[c] += static_cast<std::uint64_t>(static_cast<std::int64_t>(from[c]));
-          const auto s = static_cast<std::int64_t>(running[c]);
-          if (s & 1)
-          {
-            to[c] = -0.0;
-            if (s != 1)
-            {
-              bad = true;
-            }
-          }
-          else
-          {
-            if (s >= Bound || s <= -Bound)
-            {
-              bad = true;
-            }
-            to[c] = static_cast<double>(s / 2) / scale[c];
-          }
-        }
+        damaged |= DecodeDecimalRow(deltas + r * columns + begin, width, running.data(),
+          scale.data(), out + r * columns + begin);
+      }
+      if (damaged)
+      {
+        bad = true;
       }
     });
   if (bad)

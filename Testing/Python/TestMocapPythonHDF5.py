@@ -85,7 +85,7 @@ class PythonHDF5(unittest.TestCase):
             self.assertEqual(names[0], "Hips")
 
     def test_large_file_chunks_pass_hdf5s_own_checks(self):
-        """Datasets of 8 MiB or more are filtered and checksummed by the writer itself, on all
+        """Datasets of 1 MiB or more are filtered and checksummed by the writer itself, on all
         cores (and read back by the reader's own chunk decoder): here HDF5, under h5py, inflates
         them and verifies their Fletcher-32 sums, and gets the VTK reader's numbers."""
         lines = open(SAMPLE).read().split("\n")

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -206,4 +207,76 @@ TEST(MocapHDF5File, DecimalEncodingIsExactAndRefusesWhatItCannotHold)
   const std::int64_t odd[1] = { 3 };
   EXPECT_FALSE(mocap::hdf5::DecodeDecimal(odd, 1, 1, { 0 }, decoded.data(), 1, error));
   EXPECT_NE(error.find("damaged"), std::string::npos) << error;
+  // Sums of 2^53 or more either way (q of 2^52), which no encoder writes.
+  for (std::int64_t sum : { std::int64_t(1) << 53, -(std::int64_t(1) << 53) })
+  {
+    const std::int64_t delta[1] = { sum };
+    EXPECT_FALSE(mocap::hdf5::DecodeDecimal(delta, 1, 1, { 0 }, decoded.data(), 1, error));
+  }
+}
+
+// The decoder turns each sum into its double in two 32-bit halves: every magnitude up to the
+// encoding's limit (q just below 2^52), either sign, each exponent, through both the int64
+// and (where they fit) the int32 forms, gives back the encoded doubles bit for bit.
+TEST(MocapHDF5File, DecimalDecodingIsExactAcrossTheWholeRange)
+{
+  std::mt19937_64 random(52);
+  const std::int64_t largest = (std::int64_t(1) << 52) - 1;
+  const std::size_t rows = 600, columns = 16;
+  std::vector<double> values(rows * columns);
+  std::vector<std::int64_t> exponents(columns);
+  for (std::size_t c = 0; c < columns; ++c)
+  {
+    exponents[c] = static_cast<std::int64_t>(c);
+  }
+  for (std::size_t r = 0; r < rows; ++r)
+  {
+    for (std::size_t c = 0; c < columns; ++c)
+    {
+      // q of every size: below 2^b for a random bit count b, either sign, and the limit in
+      // the integer column (with decimals the encoder needs v * 10^k to round back to q,
+      // which it checks: it keeps q below 2^50 there).
+      const int top = c == 0 ? 53 : 51;
+      const int bits = static_cast<int>(random() % top);
+      const std::int64_t limit = c == 0 ? largest : (std::int64_t(1) << 50) - 1;
+      std::int64_t q = r == 0 ? limit
+        : r == 1              ? -limit
+        : r == 2              ? 0
+                              : static_cast<std::int64_t>(random() & ((std::uint64_t(1) << bits) - 1));
+      if (r > 2 && random() % 2)
+      {
+        q = -q;
+      }
+      values[r * columns + c] = static_cast<double>(q) / std::pow(10.0, static_cast<double>(c));
+    }
+  }
+  mocap::hdf5::DecimalEncoding encoding;
+  ASSERT_TRUE(mocap::hdf5::EncodeDecimal(values.data(), rows, columns, encoding));
+  std::vector<double> decoded(values.size());
+  std::string error;
+  for (int threads : { 1, 2, 3 })
+  {
+    ASSERT_TRUE(mocap::hdf5::DecodeDecimal(encoding.Deltas.data(), rows, columns,
+      encoding.Exponents, decoded.data(), threads, error))
+      << error;
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      ASSERT_EQ(Bits(decoded[i]), Bits(values[i])) << "value " << i << ": " << values[i];
+    }
+  }
+  // The int32 form, on numbers whose differences fit.
+  std::vector<double> small(rows * 2);
+  for (std::size_t i = 0; i < small.size(); ++i)
+  {
+    small[i] = static_cast<double>(static_cast<std::int64_t>(random() % 2000001) - 1000000) / 1e4;
+  }
+  ASSERT_TRUE(mocap::hdf5::EncodeDecimal(small.data(), rows, 2, encoding));
+  ASSERT_TRUE(encoding.FitsInt32);
+  std::vector<std::int32_t> narrow(encoding.Deltas.begin(), encoding.Deltas.end());
+  ASSERT_TRUE(mocap::hdf5::DecodeDecimal(
+    narrow.data(), rows, 2, encoding.Exponents, decoded.data(), 2, error));
+  for (std::size_t i = 0; i < small.size(); ++i)
+  {
+    ASSERT_EQ(Bits(decoded[i]), Bits(small[i])) << small[i];
+  }
 }
