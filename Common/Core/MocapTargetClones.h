@@ -6,7 +6,7 @@
 // -ffp-contract=off (as the forward kinematics kernel is): AVX-512F implies FMA, and a
 // contracted a * b + c rounds once instead of twice. Empty in sanitizer builds: the loader runs
 // the CPU check (an ifunc resolver) before the sanitizer's runtime is set up. Callees are only
-// compiled for the copy's CPU when inlined.
+// compiled for the copy's CPU when inlined (MOCAP_INLINE_INTO_CLONES).
 #ifndef MocapTargetClones_h
 #define MocapTargetClones_h
 
@@ -24,5 +24,9 @@
 #else
 #define MOCAP_TARGET_CLONES
 #endif
+
+// A helper of a MOCAP_TARGET_CLONES function, inlined into each copy so that it is compiled for
+// that copy's CPU too.
+#define MOCAP_INLINE_INTO_CLONES inline __attribute__((always_inline))
 
 #endif

@@ -32,17 +32,16 @@ constexpr std::size_t Lanes = 8;
 // the same bits, since every lane does the same IEEE operations and -ffp-contract=off keeps
 // the FMA that AVX-512F brings out. The helpers are inlined into each copy so that they run on
 // its registers.
-#define MOCAP_KERNEL_INLINE inline __attribute__((always_inline))
 constexpr std::uint64_t SignBit = std::uint64_t(1) << 63;
 
-MOCAP_KERNEL_INLINE std::uint64_t Bits(double value)
+MOCAP_INLINE_INTO_CLONES std::uint64_t Bits(double value)
 {
   std::uint64_t bits;
   std::memcpy(&bits, &value, sizeof bits);
   return bits;
 }
 
-MOCAP_KERNEL_INLINE double FromBits(std::uint64_t bits)
+MOCAP_INLINE_INTO_CLONES double FromBits(std::uint64_t bits)
 {
   double value;
   std::memcpy(&value, &bits, sizeof value);
@@ -59,7 +58,7 @@ struct Vectors
   double X[Lanes], Y[Lanes], Z[Lanes];
 };
 
-MOCAP_KERNEL_INLINE void SetIdentity(Quaternions& q)
+MOCAP_INLINE_INTO_CLONES void SetIdentity(Quaternions& q)
 {
   for (std::size_t k = 0; k < Lanes; ++k)
   {
@@ -73,7 +72,7 @@ MOCAP_KERNEL_INLINE void SetIdentity(Quaternions& q)
 // r = a * b, in the order of Eigen's SSE2 quat_product for double (Geometry_SIMD.h):
 // xy = (w*b.xy + y*b.zw) -/+ swap(z*b.xy - x*b.zw), zw = (w*b.zw - y*b.xy) +/- swap(z*b.zw +
 // x*b.xy). `r` may be `a` or `b`.
-MOCAP_KERNEL_INLINE void Multiply(const Quaternions& a, const Quaternions& b, Quaternions& r)
+MOCAP_INLINE_INTO_CLONES void Multiply(const Quaternions& a, const Quaternions& b, Quaternions& r)
 {
   for (std::size_t k = 0; k < Lanes; ++k)
   {
@@ -91,8 +90,8 @@ MOCAP_KERNEL_INLINE void Multiply(const Quaternions& a, const Quaternions& b, Qu
 }
 
 // to = from + q * v (Eigen's _transformVector: uv = q.vec x v; uv += uv; v + w*uv + q.vec x uv).
-MOCAP_KERNEL_INLINE void MoveBy(const Vectors& from, const Quaternions& q, const Vectors& v,
-                                Vectors& to)
+MOCAP_INLINE_INTO_CLONES void MoveBy(const Vectors& from, const Quaternions& q, const Vectors& v,
+                                     Vectors& to)
 {
   for (std::size_t k = 0; k < Lanes; ++k)
   {
@@ -116,8 +115,8 @@ MOCAP_KERNEL_INLINE void MoveBy(const Vectors& from, const Quaternions& q, const
 // Writes q normalised (Eigen's normalized(): the squared norm summed as SSE2 pairs, (x² + z²)
 // + (y² + w²), each coefficient divided by its square root unless it is 0) with w >= 0, as w,
 // x, y, z, for `count` frames of one joint.
-MOCAP_KERNEL_INLINE void StoreOrientations(const Quaternions& q, std::size_t count,
-                                           std::size_t stride, double* out)
+MOCAP_INLINE_INTO_CLONES void StoreOrientations(const Quaternions& q, std::size_t count,
+                                                std::size_t stride, double* out)
 {
   double w[Lanes], x[Lanes], y[Lanes], z[Lanes];
   for (std::size_t k = 0; k < Lanes; ++k)
@@ -144,8 +143,8 @@ MOCAP_KERNEL_INLINE void StoreOrientations(const Quaternions& q, std::size_t cou
   }
 }
 
-MOCAP_KERNEL_INLINE void StorePositions(const Vectors& p, std::size_t count, std::size_t stride,
-                                        double* out)
+MOCAP_INLINE_INTO_CLONES void StorePositions(const Vectors& p, std::size_t count,
+                                             std::size_t stride, double* out)
 {
   for (std::size_t k = 0; k < count; ++k)
   {
@@ -178,7 +177,7 @@ double ReduceHalfAngle(double half)
 // rounding leaves q mod 4 in the low bits of `shifted`) and r = half - 90 q exact (|r| <= 45 +
 // a rounding, a multiple of half's ulp no larger than half); then the polynomials of r in
 // radians, swapped and negated by quadrant.
-MOCAP_KERNEL_INLINE void ReducedCosSin(double half, double& cosine, double& sine)
+MOCAP_INLINE_INTO_CLONES void ReducedCosSin(double half, double& cosine, double& sine)
 {
   constexpr double Round = 0x1.8p52;
   const double shifted = half * (1.0 / 90.0) + Round;
@@ -200,7 +199,8 @@ MOCAP_KERNEL_INLINE void ReducedCosSin(double half, double& cosine, double& sine
 }
 
 // HalfAngleCosSin for a block of frames.
-MOCAP_KERNEL_INLINE void PortableHalfAngles(const double* degrees, double* cosine, double* sine)
+MOCAP_INLINE_INTO_CLONES void PortableHalfAngles(const double* degrees, double* cosine,
+                                                 double* sine)
 {
   double half[Lanes];
   bool large = false;

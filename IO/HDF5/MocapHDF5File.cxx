@@ -805,7 +805,7 @@ constexpr std::uint64_t DecimalSumBound = std::uint64_t(1) << 53;
 // (high and low 32 bits, each by the magic-number trick, summed exactly since |s / 2| < 2^52).
 // Returns nonzero when a sum leaves the encoding (a damaged file).
 template <typename T>
-inline __attribute__((always_inline)) std::uint64_t DecodeDecimalRowBody(
+MOCAP_INLINE_INTO_CLONES std::uint64_t DecodeDecimalRowBody(
   const T* __restrict from, std::size_t width, std::uint64_t* __restrict running,
   const double* __restrict scale, double* __restrict to)
 {
