@@ -122,7 +122,10 @@ private:
           columns, decimal))
       {
         h5::StorageOptions options = this->Options;
-        options.CompressionLevel = this->Options.DecimalCompressionLevel;
+        const std::uint64_t bytes = rows * columns * (decimal.FitsInt32 ? 4 : 8);
+        options.CompressionLevel = this->Options.DecimalCompressionLevel >= 0
+          ? this->Options.DecimalCompressionLevel
+          : (bytes >= h5::UndeflatedDecimalBytes ? 0 : this->Options.CompressionLevel);
         if (decimal.FitsInt32)
         {
           std::vector<std::int32_t> narrow(decimal.Deltas.begin(), decimal.Deltas.end());
