@@ -203,16 +203,11 @@ struct StorageOptions
   std::uint64_t ChunkRows = 0;
   /// Deflate level 0-9; 0 stores the chunks uncompressed.
   int CompressionLevel = 4;
-  /// The same for format 1.1's decimal-encoded datasets (their integer differences), or -1 (the
-  /// default): CompressionLevel below UndeflatedDecimalBytes, 0 (not deflated) from there on.
-  int DecimalCompressionLevel = -1;
+  /// The same for format 1.1's decimal-encoded datasets (their integer differences). 0 by
+  /// default: inflating them cost as much as parsing the text they came from, and undeflated
+  /// they are already about half its size (HDF5Schema.md, "Performance").
+  int DecimalCompressionLevel = 0;
 };
-
-/// From this size on, a decimal-encoded dataset is stored undeflated by default: reading a big
-/// take is then dominated by inflating its channels, which cost more than parsing the text they
-/// came from, while undeflated they are already about half its size. Below it a take's read is
-/// dominated by the file's metadata, and deflate halves the bytes (HDF5Schema.md, "Performance").
-constexpr std::uint64_t UndeflatedDecimalBytes = std::uint64_t(1) << 20;
 
 /**
  * Create dataset `name` in `group`: `rows` x `columns` elements of HDF5 memory type

@@ -122,10 +122,7 @@ private:
           columns, decimal))
       {
         h5::StorageOptions options = this->Options;
-        const std::uint64_t bytes = rows * columns * (decimal.FitsInt32 ? 4 : 8);
-        options.CompressionLevel = this->Options.DecimalCompressionLevel >= 0
-          ? this->Options.DecimalCompressionLevel
-          : (bytes >= h5::UndeflatedDecimalBytes ? 0 : this->Options.CompressionLevel);
+        options.CompressionLevel = this->Options.DecimalCompressionLevel;
         if (decimal.FitsInt32)
         {
           std::vector<std::int32_t> narrow(decimal.Deltas.begin(), decimal.Deltas.end());

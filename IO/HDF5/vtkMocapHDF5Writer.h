@@ -31,9 +31,8 @@
  *   back bit for bit (the reader recomputes them). 0 writes format 1.0's layout (every array
  *   as it is in memory; version "1.0", read by 1.0 readers). CompressionLevel 0 implies 0.
  * - DecimalCompressionLevel: deflate level 0-9 of the compact storage's decimal-encoded
- *   arrays, or -1 (the default): CompressionLevel for those under 1 MiB, undeflated from 1 MiB
- *   on (a long BVH take's file is then about half its text, and reads in about half the time it
- *   takes deflated; a short take's stays small; HDF5Schema.md, "Performance").
+ *   arrays, default 0 (stored undeflated: a BVH take's file is then about half its text, and
+ *   reads in about half the time it takes deflated; HDF5Schema.md, "Performance").
  */
 #ifndef vtkMocapHDF5Writer_h
 #define vtkMocapHDF5Writer_h
@@ -100,8 +99,8 @@ public:
   ///@}
 
   ///@{
-  /// Deflate level of decimal-encoded arrays; -1 (default): by size (see above).
-  vtkSetClampMacro(DecimalCompressionLevel, int, -1, 9);
+  /// Deflate level of decimal-encoded arrays, default 0 (not deflated).
+  vtkSetClampMacro(DecimalCompressionLevel, int, 0, 9);
   vtkGetMacro(DecimalCompressionLevel, int);
   ///@}
 
@@ -130,7 +129,7 @@ protected:
   int CompressionLevel = 4;
   int ChunkFrames = 1024;
   vtkTypeBool Compact = 1;
-  int DecimalCompressionLevel = -1;
+  int DecimalCompressionLevel = 0;
 
 private:
   vtkMocapHDF5Writer(const vtkMocapHDF5Writer&) = delete;

@@ -241,8 +241,7 @@ int main(int argc, char* argv[])
 
   const Variant variants[] = {
     { "1.0 layout (Compact 0), deflate 4, 1024 frames/chunk", 0, 4, 0, 1024 },
-    { "1.2 compact, decimals undeflated (the default, by size), 1024 frames/chunk", 1, 4, -1,
-      1024 },
+    { "1.2 compact, decimals undeflated, 1024 frames/chunk (default)", 1, 4, 0, 1024 },
     { "1.2 compact, decimals undeflated, 4096 frames/chunk", 1, 4, 0, 4096 },
     { "1.2 compact, decimals deflate 1, 1024 frames/chunk", 1, 4, 1, 1024 },
     { "1.2 compact, decimals deflate 4, 1024 frames/chunk (the default before 2026-12-24)", 1,
@@ -258,7 +257,7 @@ int main(int argc, char* argv[])
               "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Variant& v : variants)
   {
-    if (!all && (v.Compact != 1 || v.Level != 4 || v.DecimalLevel != -1 || v.ChunkFrames != 1024))
+    if (!all && (v.Compact != 1 || v.Level != 4 || v.DecimalLevel != 0 || v.ChunkFrames != 1024))
     {
       continue;
     }

@@ -638,9 +638,9 @@ TEST(MocapHDF5Reader, FrameStrideOfALargeTakeInflatesItsChunksInBlocks)
     ASSERT_GE(dataset, 0);
     EXPECT_GT(H5Aexists(dataset, mocap::hdf5::schema::Encoding), 0) << "points not decimal";
     hid_t type = H5Dget_type(dataset);
-    EXPECT_EQ(H5Tget_size(type), 8u); // 12011 x 37 x 3 int64 deltas: 10.7 MB, past 1 MiB:
+    EXPECT_EQ(H5Tget_size(type), 8u); // 12011 x 37 x 3 int64 deltas: 10.7 MB, past 1 MiB
     H5Tclose(type);
-    hid_t dcpl = H5Dget_create_plist(dataset); // so stored undeflated, checksummed only
+    hid_t dcpl = H5Dget_create_plist(dataset); // undeflated, checksummed only
     EXPECT_EQ(H5Pget_nfilters(dcpl), 1);
     H5Pclose(dcpl);
     H5Dclose(dataset);

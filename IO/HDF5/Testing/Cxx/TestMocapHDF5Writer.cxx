@@ -613,25 +613,23 @@ TEST(MocapHDF5Writer, ACompactBVHTakeStoresChannelsAndRecomputesThePoints)
   // 01_01 writes 4 decimals ("9.3722"); a column that is 0 in every frame needs none.
   EXPECT_EQ(motion.Exponents[0], 4);
   EXPECT_EQ(*std::max_element(motion.Exponents.begin(), motion.Exponents.end()), 4);
-  // A decimal dataset under 1 MiB (11.5 kB here) is deflated by default; from 1 MiB on it is
-  // only checksummed (TestMocapHDF5Reader's large-take stride test reads such one).
-  EXPECT_EQ(motion.Filters,
-    (std::vector<H5Z_filter_t>{ H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE, H5Z_FILTER_FLETCHER32 }));
+  // Decimal datasets are not deflated by default (DecimalCompressionLevel 0), only checksummed.
+  EXPECT_EQ(motion.Filters, std::vector<H5Z_filter_t>{ H5Z_FILTER_FLETCHER32 });
   EXPECT_EQ(CompareTakes(Read(path)->GetOutput(), take), "");
 
-  // Undeflated on request (DecimalCompressionLevel 0): larger, and the same take back.
-  const std::string undeflated = TemporaryFile("compact_bvh_undeflated.h5");
+  // Deflated on request: smaller, and the same take back.
+  const std::string deflated = TemporaryFile("compact_bvh_deflated.h5");
   {
     vtkNew<vtkMocapHDF5Writer> writer;
     writer->SetInputData(take);
-    writer->SetFileName(undeflated.c_str());
-    writer->SetDecimalCompressionLevel(0);
+    writer->SetFileName(deflated.c_str());
+    writer->SetDecimalCompressionLevel(4);
     ASSERT_EQ(writer->Write(), 1);
   }
-  EXPECT_EQ(Inspect(undeflated, "/takes/take/field_data/BVH:Motion").Filters,
-    std::vector<H5Z_filter_t>{ H5Z_FILTER_FLETCHER32 });
-  EXPECT_GT(std::filesystem::file_size(undeflated), std::filesystem::file_size(path));
-  EXPECT_EQ(CompareTakes(Read(undeflated)->GetOutput(), take), "");
+  EXPECT_EQ(Inspect(deflated, "/takes/take/field_data/BVH:Motion").Filters,
+    (std::vector<H5Z_filter_t>{ H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE, H5Z_FILTER_FLETCHER32 }));
+  EXPECT_LT(std::filesystem::file_size(deflated), std::filesystem::file_size(path));
+  EXPECT_EQ(CompareTakes(Read(deflated)->GetOutput(), take), "");
 
   // The 1.0 layout of the same take is larger, and labelled 1.0.
   const std::string plain = TemporaryFile("plain_bvh.h5");
