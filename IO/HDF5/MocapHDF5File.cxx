@@ -211,7 +211,7 @@ constexpr std::uint64_t ParallelFilterBytes = 1u << 20;
 // Within a block the word-by-word sums (sum1 += w; sum2 += sum1) are taken in closed form,
 // sum1 + S and sum2 + n sum1 + sum of (n - i) w_i, the same integers (mod 2^32, as HDF5's
 // uint32 arithmetic) without the chain of dependent additions, so that the loop runs on vector
-// registers (AVX2 where the CPU has it): it checks every chunk a take file is read from.
+// registers (MocapTargetClones.h): it checks every chunk a take file is read from.
 MOCAP_TARGET_CLONES std::uint32_t Fletcher32(const unsigned char* data, std::size_t bytes)
 {
   std::size_t words = bytes / 2;
@@ -812,7 +812,8 @@ MOCAP_INLINE_INTO_CLONES std::uint64_t DecodeDecimalRowBody(
   std::uint64_t bad = 0;
   for (std::size_t c = 0; c < width; ++c)
   {
-    const std::uint64_t u = running[c] + static_cast<std::uint64_t>(static_cast<std::int64_t>(from[c]));
+    const std::uint64_t u =
+      running[c] + static_cast<std::uint64_t>(static_cast<std::int64_t>(from[c]));
     running[c] = u;
     const std::uint64_t odd = u & 1;
     // Odd sums other than 1, and sums of 2^53 or more either way, are not the encoder's.
