@@ -24,10 +24,11 @@ namespace bvh
  * part of its arithmetic that is not +, -, *, / or sqrt. It names the numbers a format 1.1+
  * take file recomputes (HDF5Schema.md, "derived arrays"), so both stay readable:
  * - Libm: std::cos and std::sin (glibc). Their last bit depends on the machine: glibc picks an
- *   FMA or an SSE2 implementation by CPU, and the two differ (TestMocapBVHKinematics runs the
- *   kernel under both). What MocapVTK computed until 2026-12-24; kept to read files named so.
- * - Portable: HalfAngleCosSin below, the same bits on every IEEE-754 machine, and about four
- *   times faster (it runs on vector registers). The default.
+ *   FMA or an SSE2 implementation by CPU, and the two differ. What MocapVTK computed until
+ *   2026-12-24; kept to read files named so.
+ * - Portable: HalfAngleCosSin below, the same bits on every IEEE-754 machine (ctest's
+ *   TestMocapBVHKinematics.WithoutFMA checks its pins under glibc's SSE2 maths), and cheaper:
+ *   it runs on vector registers, where libm is called value by value. The default.
  */
 enum class SinCos
 {

@@ -48,8 +48,9 @@ struct LoadedArray
   std::int64_t Index = 0;
   vtkSmartPointer<vtkAbstractArray> Array;
   std::string Role;
-  bool Derived = false; // format 1.1+: allocated, to be recomputed (HDF5Schema.md)
-  std::string Derivation; // its `derived` name, which says by what arithmetic
+  // Format 1.1+: the `derived` name of an array allocated here, to be recomputed by that
+  // arithmetic (HDF5Schema.md); empty for a stored array.
+  std::string Derivation;
 };
 
 // A derived array of a group: its name and `derived` name.
@@ -373,7 +374,6 @@ bool ReadArray(h5::Id group, const std::string& link, vtkIdType expectedTuples,
     {
       return fail("not enough memory for " + std::to_string(values) + " values");
     }
-    out.Derived = true;
     out.Derivation = derived;
   }
   else if (!encoding.empty() && !(type == VTK_STRING && encoding == "bytes"))
@@ -610,7 +610,7 @@ bool ReadArrayGroup(h5::Id parent, const char* groupName, vtkIdType expectedTupl
   auto* attributes = vtkDataSetAttributes::SafeDownCast(fd);
   for (const auto& loaded : arrays)
   {
-    if (loaded.Derived)
+    if (!loaded.Derivation.empty())
     {
       if (!derived)
       {
@@ -907,11 +907,11 @@ bool vtkMocapHDF5Reader::ReadTake(
   }
   this->UpdateProgress(0.8);
   // Format 1.1: points and Orientation recomputed from the BVH channels, both or neither.
-  if (coordinates.Derived || !derived.empty())
+  if (!coordinates.Derivation.empty() || !derived.empty())
   {
     double scale = 0.0;
     h5::Handle pointsDataset(H5Dopen2(group.Get(), h5::schema::Points, H5P_DEFAULT));
-    if (!coordinates.Derived || derived.size() != 1 ||
+    if (coordinates.Derivation.empty() || derived.size() != 1 ||
       derived[0].Name != mocap::arrays::Orientation ||
       derived[0].Derivation != coordinates.Derivation || !pointsDataset.Valid() ||
       !h5::ReadDoubleAttribute(pointsDataset.Get(), h5::schema::LengthScale, scale, error) ||

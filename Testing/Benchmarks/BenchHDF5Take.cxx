@@ -11,10 +11,10 @@
 #include "vtkMocapHDF5Reader.h"
 #include "vtkMocapHDF5Writer.h"
 
-#include "vtkAbstractArray.h"
 #include "MocapParallel.h"
 #include "MocapSampleArrays.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -182,33 +182,34 @@ struct Variant
   int ChunkFrames;
 };
 
-// The least any reader of this take does: allocate its arrays as the readers do (huge pages
-// above a few MiB) and write every value once, on the readers' threads. No file is read and
-// no number computed, so no layout can read the take faster than this on this machine.
+// An array shaped as `like`, allocated as the readers allocate (huge pages above a few MiB),
+// every byte written once on the readers' threads, then freed.
+template <class ArrayT>
+void AllocateAndFillLike(vtkDataArray* like)
+{
+  vtkNew<ArrayT> array;
+  mocap::AllocateSamples(array, like->GetNumberOfComponents(), like->GetNumberOfTuples());
+  auto* memory = static_cast<unsigned char*>(array->GetVoidPointer(0));
+  const std::size_t size = static_cast<std::size_t>(array->GetNumberOfValues()) * sizeof(
+    typename ArrayT::ValueType);
+  mocap::ParallelRanges(size, Threads,
+    [&](int, std::size_t begin, std::size_t end) { std::memset(memory + begin, 1, end - begin); });
+}
+
+// The least any reader of this take does: allocate its arrays and write every value once. No
+// file is read and no number computed, so no layout can read the take faster than this on
+// this machine.
 void AllocateAndFill(vtkPolyData* take)
 {
   auto fill = [](vtkDataArray* like) {
-    vtkNew<vtkDoubleArray> doubles;
-    vtkNew<vtkUnsignedCharArray> bytes;
-    const int components = like->GetNumberOfComponents();
-    const vtkIdType tuples = like->GetNumberOfTuples();
-    vtkDataArray* array = like->GetDataType() == VTK_UNSIGNED_CHAR
-      ? static_cast<vtkDataArray*>(bytes)
-      : static_cast<vtkDataArray*>(doubles);
-    if (array == bytes.Get())
+    if (like->GetDataType() == VTK_UNSIGNED_CHAR)
     {
-      mocap::AllocateSamples(bytes, components, tuples);
+      AllocateAndFillLike<vtkUnsignedCharArray>(like);
     }
     else
     {
-      mocap::AllocateSamples(doubles, components, tuples);
+      AllocateAndFillLike<vtkDoubleArray>(like);
     }
-    auto* memory = static_cast<unsigned char*>(array->GetVoidPointer(0));
-    const std::size_t size = static_cast<std::size_t>(tuples) * components *
-      static_cast<std::size_t>(array->GetDataTypeSize());
-    mocap::ParallelRanges(size, Threads,
-      [&](int, std::size_t begin, std::size_t end)
-      { std::memset(memory + begin, 1, end - begin); });
   };
   fill(take->GetPoints()->GetData());
   for (int i = 0; i < take->GetPointData()->GetNumberOfArrays(); ++i)
